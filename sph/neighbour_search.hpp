@@ -105,6 +105,14 @@ class NeighbourSearch {
   /// current positions, in the candidates' order, with their squared distances (distance2).
   /// Every candidate is written and kept only if it is a neighbour: no unpredictable branch.
   void select(const Particles<dim>& p) {
+    select(p, nullptr, [](std::size_t, std::size_t) {});
+  }
+
+  /// As select(p), and writes h_ab = (h_a + h_b) / 2 of every neighbour to pair_smoothing
+  /// (indexed like the lists, slot_count() entries), then calls done(begin(a), end(a)) for
+  /// each particle a right after its selection, while its entries are still in cache.
+  template <class Done>
+  void select(const Particles<dim>& p, double* pair_smoothing, Done&& done) {
     const std::size_t n = p.n_real;
     // h of the active particles, -inf for removed ones: then 2 h_ab = h_a + h_b is -inf and the
     // pair fails the test support > 0, so the loop reads one array instead of two.
@@ -116,7 +124,13 @@ class NeighbourSearch {
     const double* x = p.position.data()->data();
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a) {
-      end_[a] = p.active[a] ? select_of(a, x) : offset_[a];
+      if (!p.active[a]) {
+        end_[a] = offset_[a];
+        continue;
+      }
+      end_[a] =
+          pair_smoothing ? select_of<true>(a, x, pair_smoothing) : select_of<false>(a, x, nullptr);
+      done(offset_[a], end_[a]);
     }
   }
 
@@ -156,7 +170,7 @@ class NeighbourSearch {
   std::size_t memory_bytes() const {
     return (candidates_.capacity() + neighbours_.capacity()) * 4 + distance2_.capacity() * 8 +
            (offset_.capacity() + end_.capacity()) * 8 + sorted_.capacity() * 4 +
-           cell_start_.capacity() * 4 +
+           cell_start_.capacity() * 4 + sorted_smoothing_.capacity() * 8 * (dim + 1) +
            (built_position_.capacity() * dim + built_smoothing_.capacity()) * 8;
   }
 
@@ -165,7 +179,9 @@ class NeighbourSearch {
   /// candidates' order; returns the end. r^2 is summed with fused multiply-adds in coordinate
   /// order on both paths, so the vector and the scalar path give the same bits. With AVX-512,
   /// 8 candidates at a time: gathers, one compare, compressed stores of the kept ones.
-  std::size_t select_of(std::size_t a, const double* x) {
+  /// With_smoothing: h_ab of the kept ones to pair_smoothing too.
+  template <bool with_smoothing>
+  std::size_t select_of(std::size_t a, const double* x, double* pair_smoothing) {
     const double* h = selection_smoothing_.data();
     double xa[dim];
     for (int d = 0; d < dim; ++d) xa[d] = x[dim * a + d];
@@ -190,6 +206,10 @@ class NeighbourSearch {
                             _mm512_cmp_pd_mask(support, _mm512_setzero_pd(), _CMP_GT_OQ);
       _mm256_mask_compressstoreu_epi32(&neighbours_[k], keep, b);
       _mm512_mask_compressstoreu_pd(&distance2_[k], keep, r2);
+      if constexpr (with_smoothing) {
+        _mm512_mask_compressstoreu_pd(&pair_smoothing[k], keep,
+                                      _mm512_mul_pd(_mm512_set1_pd(0.5), support));
+      }
       k += static_cast<std::size_t>(__builtin_popcount(keep));
     }
 #endif
@@ -203,6 +223,7 @@ class NeighbourSearch {
       const double support = ha + h[b];  // 2 h_ab
       neighbours_[k] = b;
       distance2_[k] = r2;
+      if constexpr (with_smoothing) pair_smoothing[k] = 0.5 * support;
       k += (r2 < support * support) & (support > 0);
     }
     return k;
@@ -245,10 +266,10 @@ class NeighbourSearch {
       if (p.active[i]) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     }
     order_cells_by_id(p, cells);
-    sorted_position_.resize(sorted_.size() * dim);
+    for (auto& coordinate : sorted_coordinate_) coordinate.resize(sorted_.size());
     sorted_smoothing_.resize(sorted_.size());
     for (std::size_t s = 0; s < sorted_.size(); ++s) {
-      for (int d = 0; d < dim; ++d) sorted_position_[s * dim + d] = p.position[sorted_[s]][d];
+      for (int d = 0; d < dim; ++d) sorted_coordinate_[d][s] = p.position[sorted_[s]][d];
       sorted_smoothing_[s] = p.smoothing_length[sorted_[s]];
     }
   }
@@ -296,7 +317,9 @@ class NeighbourSearch {
   /// Writes the candidates of a into `out` from entry `used` on and returns the new end. Rows
   /// of adjacent cells are contiguous in the sorted arrays, so each row is one range of sorted
   /// coordinates; every entry of a range is written and kept only if it is a candidate
-  /// (no branch in the distance loop, which is most of the build's time).
+  /// (no branch in the distance loop, which is most of the build's time). Scanning only the
+  /// cells that meet the sphere of candidates around x_a was tried and was slower: the rows'
+  /// bounds cost more than the entries they save (docs/benchmarks.md).
   std::size_t append_candidates(const Particles<dim>& p, std::size_t a,
                                 std::vector<std::uint32_t>& out, std::size_t used) const {
     const auto c = cell_coords(p.position[a]);
@@ -314,18 +337,47 @@ class NeighbourSearch {
         if (dim > 2) row += count_[0] * count_[1] * k;
         const std::uint32_t begin = cell_start_[row + lo[0]], end = cell_start_[row + hi[0] + 1];
         if (out.size() < used + (end - begin)) out.resize(2 * (used + (end - begin)) + 1024);
-        std::uint32_t* slot = out.data();
-        for (std::uint32_t s = begin; s < end; ++s) {
-          double r2 = 0;
-          for (int d = 0; d < dim; ++d) {
-            const double dx = xa[d] - sorted_position_[s * dim + d];
-            r2 += dx * dx;
-          }
-          const double support = reach + sorted_smoothing_[s];  // 2 h_ab + skin
-          slot[used] = sorted_[s];
-          used += (r2 < support * support) & (sorted_[s] != a);
-        }
+        used =
+            append_in_range(xa, reach, static_cast<std::uint32_t>(a), begin, end, out.data(), used);
       }
+    return used;
+  }
+
+  /// Appends to `slot` from entry `used` on the particles of sorted entries [begin, end) within
+  /// reach + h_b of x (other than a itself); returns the new end. Each entry is written and
+  /// kept only if it qualifies: no branch. r^2 is summed with fused multiply-adds in coordinate
+  /// order on both paths, so the vector (AVX-512: 8 at a time, compressed stores) and the
+  /// scalar path give the same lists.
+  std::size_t append_in_range(const Vec<dim>& x, double reach, std::uint32_t a, std::uint32_t begin,
+                              std::uint32_t end, std::uint32_t* slot, std::size_t used) const {
+    std::uint32_t s = begin;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    for (; s + 8 <= end; s += 8) {
+      __m512d r2 = _mm512_setzero_pd();
+      for (int d = 0; d < dim; ++d) {
+        const __m512d diff =
+            _mm512_sub_pd(_mm512_set1_pd(x[d]), _mm512_loadu_pd(&sorted_coordinate_[d][s]));
+        r2 = _mm512_fmadd_pd(diff, diff, r2);
+      }
+      const __m512d support =
+          _mm512_add_pd(_mm512_set1_pd(reach), _mm512_loadu_pd(&sorted_smoothing_[s]));
+      const __m256i id = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&sorted_[s]));
+      const __mmask8 keep = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(support, support), _CMP_LT_OQ) &
+                            _mm256_cmpneq_epu32_mask(id, _mm256_set1_epi32(static_cast<int>(a)));
+      _mm256_mask_compressstoreu_epi32(&slot[used], keep, id);
+      used += static_cast<std::size_t>(__builtin_popcount(keep));
+    }
+#endif
+    for (; s < end; ++s) {
+      double r2 = 0;
+      for (int d = 0; d < dim; ++d) {
+        const double diff = x[d] - sorted_coordinate_[d][s];
+        r2 = std::fma(diff, diff, r2);
+      }
+      const double support = reach + sorted_smoothing_[s];  // 2 h_ab + skin
+      slot[used] = sorted_[s];
+      used += (r2 < support * support) & (sorted_[s] != a);
+    }
     return used;
   }
 
@@ -337,7 +389,8 @@ class NeighbourSearch {
   std::array<std::int64_t, 3> origin_ = {0, 0, 0};  ///< lattice index of the grid's first cell
   std::array<std::int64_t, 3> count_ = {1, 1, 1};
   std::vector<std::uint32_t> cell_start_, cell_of_, sorted_;
-  std::vector<double> sorted_position_, sorted_smoothing_;  ///< coordinates in cell order
+  std::array<std::vector<double>, dim> sorted_coordinate_;  ///< per axis, in cell order
+  std::vector<double> sorted_smoothing_;                    ///< h in cell order
   std::vector<std::size_t> offset_;  ///< candidates of a: [offset_[a], offset_[a+1])
   std::vector<std::size_t> end_;     ///< neighbours of a: [offset_[a], end_[a])
   std::vector<std::uint32_t> candidates_, neighbours_;

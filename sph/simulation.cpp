@@ -253,16 +253,13 @@ void Simulation<dim>::flag_uniform_fluids() {
 
 template <int dim>
 void Simulation<dim>::select_neighbours() {
-  search_.select(p_);
   pair_gradient_.resize(search_.slot_count());
-  const std::vector<double>& h = p_.smoothing_length;
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t a = 0; a < p_.n_real; ++a) {
-    const std::size_t first = search_.begin(a), count = search_.end(a) - first;
-    double* factor = pair_gradient_.data() + first;
-    for (std::size_t i = 0; i < count; ++i) factor[i] = 0.5 * (h[a] + h[search_[first + i]]);
-    kernel_.gradient_factors(count, search_.distance2_data() + first, factor);
-  }
+  // h_ab of each pair into pair_gradient_, turned into the kernel gradient factor in place.
+  double* factor = pair_gradient_.data();
+  const double* r2 = search_.distance2_data();
+  search_.select(p_, factor, [&](std::size_t first, std::size_t end) {
+    kernel_.gradient_factors(end - first, r2 + first, factor + first);
+  });
 }
 
 template <int dim>
