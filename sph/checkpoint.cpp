@@ -1,9 +1,13 @@
 #include "sph/checkpoint.hpp"
 
 #include <cstdint>
+#include <exception>
+#include <functional>
 
 #include "shared_materials/checkpoint_archive.hpp"
 #include "shared_materials/material_state_archive.hpp"
+#include "sph/parallel/domain_decomposition.hpp"
+#include "sph/parallel/rcb_partition.hpp"
 
 namespace ringfrag::sph {
 
@@ -69,6 +73,25 @@ void NeighbourSearch<dim>::transfer(Archive& a) {
 }
 
 template <int dim>
+void DomainDecomposition<dim>::transfer(Archive& a) {
+  // Not stored: the send and receive buffers (scratch of each exchange).
+  partition_->transfer(a);
+  a.io(ghost_sends_);
+  a.io(ghost_first_);
+  a.io(ghost_count_);
+  std::uint64_t remote = remote_count_;
+  a.io(remote);
+  remote_count_ = remote;
+  a.io(fresh_);
+  a.io(profile_);
+  const std::size_t size = static_cast<std::size_t>(ranks_.size());
+  if (a.is_loading() &&
+      (ghost_sends_.size() != size || ghost_first_.size() != size || ghost_count_.size() != size)) {
+    throw InputError("checkpoint: remote-ghost lists of another rank count");
+  }
+}
+
+template <int dim>
 void Simulation<dim>::transfer(Archive& a) {
   // Not stored, recomputed before use every step: stress_power_, pair_gradient_, volume_,
   // stress_over_rho2_, pressure_over_rho2_, has_artificial_stress_, the per-particle viscosity
@@ -85,9 +108,14 @@ void Simulation<dim>::transfer(Archive& a) {
   a.io(removed_energy_);
   a.io(external_work_);
   a.io(profile_);
+  if (decomposition_) {  // distributed runs only: a serial checkpoint is as before
+    a.io(cost_);
+    decomposition_->transfer(a);
+  }
   if (a.is_loading() &&
       (max_mu_.size() != p_.n_real || ghost_offset_.size() != p_.size() - p_.n_real ||
-       ghost_reflection_.size() != ghost_offset_.size())) {
+       ghost_reflection_.size() != ghost_offset_.size() ||
+       (decomposition_ && (cost_.size() != p_.n_real || first_boundary_ghost() > p_.size())))) {
     throw InputError("checkpoint: inconsistent simulation state");
   }
   if (a.is_loading()) flag_uniform_fluids();
@@ -135,29 +163,83 @@ void transfer_run(Archive& a, Simulation<dim>& simulation, SnapshotWriter& snaps
   a.io(driver);
 }
 
+/// Runs `f` on every rank. On several ranks an exception on any of them is raised on all of
+/// them, as an InputError with the message of the lowest such rank, so that none is left
+/// waiting in the next collective call.
+void on_every_rank(const Ranks& ranks, const std::function<void()>& f) {
+  if (!ranks.distributed()) {
+    f();
+    return;
+  }
+  std::string error;
+  try {
+    f();
+  } catch (const std::exception& e) {
+    error = std::string(e.what()).empty() ? "checkpoint: failed" : e.what();
+  }
+  if (!ranks.any(!error.empty())) return;
+  std::vector<int> sizes;
+  const std::vector<char> all = ranks.gather(std::vector<char>(error.begin(), error.end()), sizes);
+  std::vector<char> first;
+  std::size_t offset = 0;
+  for (int size : sizes) {  // rank 0 only: the first rank's message
+    if (size > 0) {
+      first.assign(all.begin() + offset, all.begin() + offset + size);
+      break;
+    }
+    offset += static_cast<std::size_t>(size);
+  }
+  ranks.broadcast(first);
+  throw InputError(std::string(first.begin(), first.end()));
+}
+
 }  // namespace
 
 template <int dim>
 void save_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver) {
+                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
+                     const Ranks& ranks) {
   Archive a = Archive::saving();
   transfer_run(a, simulation, snapshots, driver);
-  write_checkpoint(path, identity, {a.bytes()});
+  if (!ranks.distributed()) {
+    write_checkpoint(path, identity, {a.bytes()});
+    return;
+  }
+  // Gathered on rank 0, which writes the file (docs/checkpoint.md: why not a collective write).
+  std::vector<int> sizes;
+  const std::vector<char> all =
+      ranks.gather(std::vector<char>(a.bytes().begin(), a.bytes().end()), sizes);
+  on_every_rank(ranks, [&]() {
+    if (!ranks.root()) return;
+    std::vector<std::string> sections;
+    std::size_t offset = 0;
+    for (int size : sizes) {
+      sections.emplace_back(all.data() + offset, static_cast<std::size_t>(size));
+      offset += static_cast<std::size_t>(size);
+    }
+    write_checkpoint(path, identity, sections);
+  });
 }
 
 template <int dim>
 void load_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver) {
-  Archive a = Archive::loading(read_checkpoint(path, identity, 0));
-  transfer_run(a, simulation, snapshots, driver);
-  a.expect_end("checkpoint '" + path.string() + "'");
+                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
+                     const Ranks& ranks) {
+  on_every_rank(ranks, [&]() {
+    Archive a =
+        Archive::loading(read_checkpoint(path, identity, static_cast<unsigned>(ranks.rank())));
+    transfer_run(a, simulation, snapshots, driver);
+    a.expect_end("checkpoint '" + path.string() + "'");
+  });
 }
 
 #define RINGFRAG_CHECKPOINT(dim)                                                              \
   template void save_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&, \
-                                     Simulation<dim>&, SnapshotWriter&, DriverState&);        \
+                                     Simulation<dim>&, SnapshotWriter&, DriverState&,         \
+                                     const Ranks&);                                           \
   template void load_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&, \
-                                     Simulation<dim>&, SnapshotWriter&, DriverState&);
+                                     Simulation<dim>&, SnapshotWriter&, DriverState&,         \
+                                     const Ranks&);
 RINGFRAG_CHECKPOINT(1)
 RINGFRAG_CHECKPOINT(2)
 RINGFRAG_CHECKPOINT(3)

@@ -8,6 +8,13 @@
 // round-off), the snapshot series written so far, and the driver's state (DriverState).
 // The selected neighbour lists are not stored: every step selects them afresh from the
 // candidates before using them.
+//
+// A distributed run (several MPI ranks) stores one section per rank: that rank's particles
+// (its real ones, the other ranks' copies it holds and its boundary ghosts), its search state,
+// its load-balance weights, its remote-ghost lists and the RCB cuts (Zoltan's serialisation),
+// and the driver's state. Rank 0 gathers the sections and writes the one file; on a restart
+// every rank reads its own section. Both are collective: every rank calls them at the same
+// step, and an error on one rank (a damaged section, a failed write) is raised on all.
 #pragma once
 
 #include <filesystem>
@@ -16,6 +23,7 @@
 #include "shared_materials/checkpoint_file.hpp"
 #include "sph/diagnostics.hpp"
 #include "sph/output/snapshot_writer.hpp"
+#include "sph/parallel/ranks.hpp"
 #include "sph/simulation.hpp"
 
 namespace ringfrag::sph {
@@ -31,15 +39,19 @@ struct DriverState {
   std::string history, bore_pressure, fragment_count;
 };
 
-/// Writes the checkpoint atomically (the one it replaces is kept, checkpoint_file.hpp).
+/// Writes the checkpoint atomically (the one it replaces is kept, checkpoint_file.hpp): every
+/// rank's section, gathered on rank 0, which writes the file.
 template <int dim>
 void save_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver);
+                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
+                     const Ranks& ranks);
 
 /// Replaces the state of a freshly built and initialised simulation, the snapshot series and
-/// the driver's state by the checkpoint's; InputError if it is of another case or version.
+/// the driver's state by this rank's section of the checkpoint; InputError (on every rank) if
+/// it is of another case, version or rank count, or damaged.
 template <int dim>
 void load_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver);
+                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
+                     const Ranks& ranks);
 
 }  // namespace ringfrag::sph

@@ -219,15 +219,10 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
       parameters.get_double_in("snapshot interval", end_time / 4, 1e-15, 1e3);
   const int sort_interval = static_cast<int>(parameters.get_integer("sort interval", 25));
   const double checkpoint_every = checkpoint_interval(parameters);
-  const CheckpointIdentity identity = checkpoint_identity("sph", parameters.entries(), 1);
+  // One section per rank: a restart needs the same rank count (docs/checkpoint.md).
+  const CheckpointIdentity identity =
+      checkpoint_identity("sph", parameters.entries(), static_cast<unsigned>(ranks.size()));
   const fs::path checkpoint_file = dir / "checkpoint.bin";
-  // A checkpoint holds one rank's state (the format has room for one section per rank, the
-  // distributed driver does not write them yet).
-  if (ranks.distributed() && (checkpoint_every > 0 || !options.restart_file.empty())) {
-    throw InputError(
-        "'checkpoint interval' / --restart: checkpoints of distributed SPH runs are not "
-        "supported yet; run on one rank to checkpoint (docs/checkpoint.md)");
-  }
   for (const auto& unread : parameters.unread_entries()) {
     log << "ringfrag-sph: note: parameter '" << unread << "' is not used by this scene\n";
   }
@@ -283,7 +278,7 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
     return f;
   };
   if (restart) {  // after the bore's bins, which are of the initial ring
-    load_checkpoint<dim>(options.restart_file, identity, sim, snapshots, run);
+    load_checkpoint<dim>(options.restart_file, identity, sim, snapshots, run, ranks);
     history.stream() << run.history;
     if (bore_file) bore_file->stream() << run.bore_pressure;
     fragment_count.stream() << run.fragment_count;
@@ -315,15 +310,20 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
     run.history = history.contents();
     run.bore_pressure = bore_file ? bore_file->contents() : "";
     run.fragment_count = fragment_count.contents();
-    save_checkpoint<dim>(checkpoint_file, identity, sim, snapshots, run);
+    save_checkpoint<dim>(checkpoint_file, identity, sim, snapshots, run, ranks);
     run.wall_time -= segment;
+    if (!ranks.root()) return;
     std::cerr << "ringfrag-sph: checkpoint at t = " << sim.time() << " s, step " << sim.steps()
               << ": " << checkpoint_file.string() << " (" << fs::file_size(checkpoint_file)
               << " bytes, " << std::chrono::duration<double>(Clock::now() - now).count() << " s)\n";
   };
-  // On several ranks SIGTERM keeps its default action (mpirun forwards it to every rank): a
-  // checkpoint at the signal would need all ranks to agree on the step.
-  if (!ranks.distributed()) install_stop_handlers();
+  // The signal that stops the run, agreed by all ranks at each step boundary (one reduction of
+  // one number: a signal that reaches one rank stops all of them at the same step).
+  auto agreed_stop_signal = [&]() {
+    return ranks.distributed() ? static_cast<int>(ranks.max(static_cast<double>(stop_signal())))
+                               : stop_signal();
+  };
+  install_stop_handlers();
   try {
     while (sim.time() < end_time * (1 - 1e-12)) {
       const TimeStepLimit limit = sim.time_step();
@@ -352,9 +352,10 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
       }
       progress.report(sim.time(), end_time, sim.steps(), dt, n_particles, limit.particle, false);
       const bool more = sim.time() < end_time * (1 - 1e-12);
-      if (more && stop_signal() != 0) {  // SIGTERM / SIGINT: checkpoint at this step boundary
+      const int signal = more ? agreed_stop_signal() : 0;
+      if (signal != 0) {  // SIGTERM / SIGINT: checkpoint at this step boundary
         write_checkpoint_now();
-        exit_code = 128 + stop_signal();
+        exit_code = 128 + signal;
         break;
       }
       if (more && sim.time() >= next_checkpoint * (1 - 1e-12)) {
@@ -392,9 +393,9 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
       run.wall_time + std::chrono::duration<double>(Clock::now() - progress.start).count();
   progress.report(sim.time(), end_time, sim.steps(), 0, n_particles, 0, true);
   const ExchangeProfile exchange = decomposition ? decomposition->profile() : ExchangeProfile{};
-  double exchange_totals[4] = {exchange.seconds, exchange.bytes_sent, peak_memory_bytes(),
-                               exchange.remote_ghosts};
-  ranks.sum(exchange_totals + 1, 3);  // bytes, memory, ghosts: all ranks; seconds: rank 0's
+  double exchange_totals[5] = {exchange.seconds, exchange.bytes_sent, peak_memory_bytes(),
+                               exchange.remote_ghosts, static_cast<double>(exchange.migrated)};
+  ranks.sum(exchange_totals + 1, 4);  // bytes, memory, ghosts, migrated: all ranks; seconds: 0's
   const std::string bar =
       bar_dimensions(sim.particles(), scene.name, scene.settings.particle_spacing);
   RankZeroFile summary(ranks, dir / "summary.json");
@@ -426,7 +427,7 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
     << ", \"exchange\": " << exchange_totals[0] << ", \"mpi_wait\": " << ranks.wait_seconds()
     << "},\n  \"neighbour_builds\": " << sim.profile().neighbour_builds
     << ",\n  \"exchange\": {\"bytes_sent\": " << exchange_totals[1]
-    << ", \"remote_ghosts\": " << exchange_totals[3]
+    << ", \"remote_ghosts\": " << exchange_totals[3] << ", \"migrated\": " << exchange_totals[4]
     << ", \"redistributions\": " << exchange.redistributions
     << ", \"refreshes\": " << exchange.refreshes << ", \"repartitions\": " << exchange.repartitions
     << ", \"last_imbalance\": " << exchange.last_imbalance << "},\n  \"status\": \""

@@ -28,6 +28,10 @@
 #include "sph/parallel/ranks.hpp"
 #include "sph/particles.hpp"
 
+namespace ringfrag {
+class Archive;
+}
+
 namespace ringfrag::sph {
 
 class RcbPartition;
@@ -67,6 +71,11 @@ class DomainDecomposition {
   std::size_t remote_ghosts() const { return remote_count_; }
   const Ranks& ranks() const { return ranks_; }
   const ExchangeProfile& profile() const { return profile_; }
+
+  /// Saves or restores what the next refresh, migration and repartition read: the RCB cuts,
+  /// the remote-ghost lists (which local particles go to which rank, where each rank's copies
+  /// are here) and the profile (sph/checkpoint.cpp).
+  void transfer(Archive& archive);
 
  private:
   void migrate(Particles<dim>& p, const std::vector<std::vector<double>*>& carried);

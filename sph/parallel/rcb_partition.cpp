@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "shared_materials/checkpoint_archive.hpp"
+
 namespace ringfrag::sph {
 namespace {
 
@@ -54,6 +56,18 @@ void check(int status, const char* what) {
   }
 }
 
+void set_parameters(Zoltan_Struct* zoltan) {
+  Zoltan_Set_Param(zoltan, "DEBUG_LEVEL", "0");
+  Zoltan_Set_Param(zoltan, "LB_METHOD", "RCB");
+  Zoltan_Set_Param(zoltan, "NUM_GID_ENTRIES", "1");
+  Zoltan_Set_Param(zoltan, "NUM_LID_ENTRIES", "1");
+  Zoltan_Set_Param(zoltan, "OBJ_WEIGHT_DIM", "1");
+  Zoltan_Set_Param(zoltan, "RETURN_LISTS", "NONE");  // ownership comes from owner()
+  Zoltan_Set_Param(zoltan, "KEEP_CUTS", "1");        // for the point and box queries
+  Zoltan_Set_Param(zoltan, "RCB_REUSE", "1");        // the previous cuts seed a repartition
+  Zoltan_Set_Param(zoltan, "IMBALANCE_TOL", "1.02");
+}
+
 }  // namespace
 
 RcbPartition::RcbPartition(int dim) : dim_(dim) {
@@ -66,15 +80,7 @@ RcbPartition::RcbPartition(int dim) : dim_(dim) {
   }
   zoltan_ = Zoltan_Create(MPI_COMM_WORLD);
   if (!zoltan_) throw std::runtime_error("Zoltan: Zoltan_Create failed");
-  Zoltan_Set_Param(zoltan_, "DEBUG_LEVEL", "0");
-  Zoltan_Set_Param(zoltan_, "LB_METHOD", "RCB");
-  Zoltan_Set_Param(zoltan_, "NUM_GID_ENTRIES", "1");
-  Zoltan_Set_Param(zoltan_, "NUM_LID_ENTRIES", "1");
-  Zoltan_Set_Param(zoltan_, "OBJ_WEIGHT_DIM", "1");
-  Zoltan_Set_Param(zoltan_, "RETURN_LISTS", "NONE");  // ownership comes from owner()
-  Zoltan_Set_Param(zoltan_, "KEEP_CUTS", "1");        // for the point and box queries
-  Zoltan_Set_Param(zoltan_, "RCB_REUSE", "1");        // the previous cuts seed a repartition
-  Zoltan_Set_Param(zoltan_, "IMBALANCE_TOL", "1.02");
+  set_parameters(zoltan_);
   for (int d = 0; d < 3; ++d) own_lower_[d] = own_upper_[d] = 0;
 }
 
@@ -135,6 +141,26 @@ bool RcbPartition::inside_own_region(const double* lower, const double* upper) c
     if (!(lower[d] > own_lower_[d] && upper[d] < own_upper_[d])) return false;
   }
   return true;
+}
+
+void RcbPartition::transfer(Archive& a) {
+  std::string state;
+  if (!a.is_loading()) {
+    state.resize(Zoltan_Serialize_Size(zoltan_));
+    check(Zoltan_Serialize(zoltan_, state.size(), state.data()), "Zoltan_Serialize");
+  }
+  a.io(state);
+  a.io(own_lower_);
+  a.io(own_upper_);
+  if (!a.is_loading()) return;
+  // Into this structure: Zoltan_Deserialize first sets LB_METHOD, which frees the RCB state
+  // there (the set-up's first partition). Not collective: a rank whose section fails to load
+  // can still tell the others (sph/checkpoint.cpp).
+  const int status = Zoltan_Deserialize(zoltan_, state.size(), state.data());
+  if (status != ZOLTAN_OK && status != ZOLTAN_WARN) {
+    throw InputError("checkpoint: Zoltan could not restore the RCB cuts (status " +
+                     std::to_string(status) + ")");
+  }
 }
 
 }  // namespace ringfrag::sph

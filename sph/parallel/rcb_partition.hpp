@@ -13,6 +13,10 @@
 
 struct Zoltan_Struct;
 
+namespace ringfrag {
+class Archive;
+}
+
 namespace ringfrag::sph {
 
 class RcbPartition {
@@ -34,6 +38,13 @@ class RcbPartition {
   /// Whether the box [lower, upper] lies inside this rank's own region (no other rank's region
   /// can then intersect it; saves the box query for the particles far from a cut).
   bool inside_own_region(const double* lower, const double* upper) const;
+
+  /// Saves or restores the cuts (a checkpoint, sph/checkpoint.cpp): Zoltan's own serialisation
+  /// of its RCB state (Zoltan_Serialize: the cut tree, this rank's box, the coordinate
+  /// transformation, the part-to-rank remap and the parameters), which is all a later
+  /// owner(), ranks_overlapping() and partition() read of the earlier partitions (RCB_REUSE
+  /// starts from the stored tree), and this rank's region. Not collective.
+  void transfer(Archive& archive);
 
  private:
   int dim_;

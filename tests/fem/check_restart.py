@@ -23,42 +23,25 @@ Refusals (exit status 2, message naming the cause): another case (--set), anothe
 deal.II's line with the time they were written.
 """
 import json
-import os
 import shutil
 import signal
-import subprocess
 import sys
 from pathlib import Path
 
 from fem_check import finish, mpi_command
-from restart_check import checkpoint_steps, compare, refused, start_and_stop
+from restart_check import (MPI_ENV, checkpoint_steps, children, compare, refused, run,
+                           start_and_stop)
 
 ARGS = ["--h", "2.5e-3", "--end-time", "21e-6"]
 EVERY = ["--set", "checkpoint interval=6e-6"]
 PHYSICS = ["n_elements", "n_eroded", "n_eroded_by_distortion", "first_erosion_time_s",
            "eroded_mass_fraction", "ring_mass_kg", "final_time_s", "n_steps", "energy_error_rel",
            "final_length_m", "max_diameter_m", "final_mean_radial_velocity_mps", "ranks"]
-ENV = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
+ENV = MPI_ENV
 
 
 def command(exe, case, out, ranks, *extra):
     return [*mpi_command(ranks), exe, str(case), "-o", str(out), *ARGS, *extra]
-
-
-def run(cmd, expect=0):
-    result = subprocess.run(cmd, capture_output=True, text=True, env=ENV)
-    if result.returncode != expect:
-        sys.exit(f"FAIL: {' '.join(cmd)} exited with {result.returncode}, expected {expect}:\n"
-                 f"{result.stdout[-1500:]}\n{result.stderr[-1500:]}")
-    return result
-
-
-def children(pid):
-    """Process ids of the children of `pid` (mpirun's ranks)."""
-    found = []
-    for task in Path(f"/proc/{pid}/task").iterdir():
-        found += [int(c) for c in (task / "children").read_text().split()]
-    return found
 
 
 def last_meshes(directory):
@@ -82,7 +65,7 @@ def main():
     failures = []
     ranks = int(sys.argv[4])
     reference = work / f"reference_{ranks}"
-    run(command(exe, case, reference, ranks))
+    run(command(exe, case, reference, ranks), env=ENV)
     summary = json.loads((reference / "summary.json").read_text())
     if summary["n_eroded"] == 0:
         failures.append(f"{ranks} rank(s): nothing eroded; the check misses the erosion")
@@ -109,7 +92,7 @@ def main():
         failures.append(f"{ranks} rank(s), SIGTERM: exit {code}, status {status}")
     if len(steps) < 3 or steps[-1] <= steps[1]:
         failures.append(f"{ranks} rank(s), SIGTERM: no checkpoint after the periodic ones")
-    run(command(exe, case, chain, ranks, *EVERY, *restart))
+    run(command(exe, case, chain, ranks, *EVERY, *restart), env=ENV)
     compare(reference, chain, last_meshes(reference), PHYSICS,
             f"{ranks} rank(s), SIGKILL, restart, SIGTERM, restart", failures, content)
 

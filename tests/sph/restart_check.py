@@ -6,6 +6,27 @@ import re
 import subprocess
 import sys
 import time
+from pathlib import Path
+
+# mpirun may start more ranks than there are cores (the tests share 2 vCPUs).
+MPI_ENV = dict(os.environ, OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+def run(cmd, expect=0, env=None):
+    """Runs `cmd`; exits the check with its output unless it ends with status `expect`."""
+    result = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if result.returncode != expect:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited with {result.returncode}, expected {expect}:\n"
+                 f"{result.stdout[-1500:]}\n{result.stderr[-1500:]}")
+    return result
+
+
+def children(pid):
+    """Process ids of the children of `pid` (mpirun's ranks)."""
+    found = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        found += [int(c) for c in (task / "children").read_text().split()]
+    return found
 
 
 def checkpoint_steps(log):
