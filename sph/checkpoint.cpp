@@ -196,14 +196,15 @@ void on_every_rank(const Ranks& ranks, const std::function<void()>& f) {
 }  // namespace
 
 template <int dim>
-void save_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
-                     const Ranks& ranks) {
+std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
+                                         const CheckpointIdentity& identity,
+                                         Simulation<dim>& simulation, SnapshotWriter& snapshots,
+                                         DriverState& driver, const Ranks& ranks) {
   Archive a = Archive::saving();
   transfer_run(a, simulation, snapshots, driver);
   if (!ranks.distributed()) {
     write_checkpoint(path, identity, {a.bytes()});
-    return;
+    return {a.bytes().size()};
   }
   // Gathered on rank 0, which writes the file (docs/checkpoint.md: why not a collective write).
   std::vector<int> sizes;
@@ -219,6 +220,8 @@ void save_checkpoint(const std::filesystem::path& path, const CheckpointIdentity
     }
     write_checkpoint(path, identity, sections);
   });
+  if (!ranks.root()) return {a.bytes().size()};
+  return std::vector<std::size_t>(sizes.begin(), sizes.end());
 }
 
 template <int dim>
@@ -233,12 +236,12 @@ void load_checkpoint(const std::filesystem::path& path, const CheckpointIdentity
   });
 }
 
-#define RINGFRAG_CHECKPOINT(dim)                                                              \
-  template void save_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&, \
-                                     Simulation<dim>&, SnapshotWriter&, DriverState&,         \
-                                     const Ranks&);                                           \
-  template void load_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&, \
-                                     Simulation<dim>&, SnapshotWriter&, DriverState&,         \
+#define RINGFRAG_CHECKPOINT(dim)                                                                  \
+  template std::vector<std::size_t> save_checkpoint<dim>(                                         \
+      const std::filesystem::path&, const CheckpointIdentity&, Simulation<dim>&, SnapshotWriter&, \
+      DriverState&, const Ranks&);                                                                \
+  template void load_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&,     \
+                                     Simulation<dim>&, SnapshotWriter&, DriverState&,             \
                                      const Ranks&);
 RINGFRAG_CHECKPOINT(1)
 RINGFRAG_CHECKPOINT(2)

@@ -40,11 +40,13 @@ struct DriverState {
 };
 
 /// Writes the checkpoint atomically (the one it replaces is kept, checkpoint_file.hpp): every
-/// rank's section, gathered on rank 0, which writes the file.
+/// rank's section, gathered on rank 0, which writes the file. Returns the sections' sizes in
+/// rank order [bytes] (on rank 0; this rank's on the others).
 template <int dim>
-void save_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
-                     const Ranks& ranks);
+std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
+                                         const CheckpointIdentity& identity,
+                                         Simulation<dim>& simulation, SnapshotWriter& snapshots,
+                                         DriverState& driver, const Ranks& ranks);
 
 /// Replaces the state of a freshly built and initialised simulation, the snapshot series and
 /// the driver's state by this rank's section of the checkpoint; InputError (on every rank) if

@@ -310,12 +310,19 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
     run.history = history.contents();
     run.bore_pressure = bore_file ? bore_file->contents() : "";
     run.fragment_count = fragment_count.contents();
-    save_checkpoint<dim>(checkpoint_file, identity, sim, snapshots, run, ranks);
+    const std::vector<std::size_t> sections =
+        save_checkpoint<dim>(checkpoint_file, identity, sim, snapshots, run, ranks);
     run.wall_time -= segment;
     if (!ranks.root()) return;
     std::cerr << "ringfrag-sph: checkpoint at t = " << sim.time() << " s, step " << sim.steps()
               << ": " << checkpoint_file.string() << " (" << fs::file_size(checkpoint_file)
-              << " bytes, " << std::chrono::duration<double>(Clock::now() - now).count() << " s)\n";
+              << " bytes, ";
+    if (ranks.distributed()) {
+      std::cerr << "sections of the ranks";
+      for (std::size_t bytes : sections) std::cerr << ' ' << bytes;
+      std::cerr << " bytes, ";
+    }
+    std::cerr << std::chrono::duration<double>(Clock::now() - now).count() << " s)\n";
   };
   // The signal that stops the run, agreed by all ranks at each step boundary (one reduction of
   // one number: a signal that reaches one rank stops all of them at the same step).
