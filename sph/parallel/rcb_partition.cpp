@@ -56,18 +56,6 @@ void check(int status, const char* what) {
   }
 }
 
-void set_parameters(Zoltan_Struct* zoltan) {
-  Zoltan_Set_Param(zoltan, "DEBUG_LEVEL", "0");
-  Zoltan_Set_Param(zoltan, "LB_METHOD", "RCB");
-  Zoltan_Set_Param(zoltan, "NUM_GID_ENTRIES", "1");
-  Zoltan_Set_Param(zoltan, "NUM_LID_ENTRIES", "1");
-  Zoltan_Set_Param(zoltan, "OBJ_WEIGHT_DIM", "1");
-  Zoltan_Set_Param(zoltan, "RETURN_LISTS", "NONE");  // ownership comes from owner()
-  Zoltan_Set_Param(zoltan, "KEEP_CUTS", "1");        // for the point and box queries
-  Zoltan_Set_Param(zoltan, "RCB_REUSE", "1");        // the previous cuts seed a repartition
-  Zoltan_Set_Param(zoltan, "IMBALANCE_TOL", "1.02");
-}
-
 }  // namespace
 
 RcbPartition::RcbPartition(int dim) : dim_(dim) {
@@ -80,7 +68,15 @@ RcbPartition::RcbPartition(int dim) : dim_(dim) {
   }
   zoltan_ = Zoltan_Create(MPI_COMM_WORLD);
   if (!zoltan_) throw std::runtime_error("Zoltan: Zoltan_Create failed");
-  set_parameters(zoltan_);
+  Zoltan_Set_Param(zoltan_, "DEBUG_LEVEL", "0");
+  Zoltan_Set_Param(zoltan_, "LB_METHOD", "RCB");
+  Zoltan_Set_Param(zoltan_, "NUM_GID_ENTRIES", "1");
+  Zoltan_Set_Param(zoltan_, "NUM_LID_ENTRIES", "1");
+  Zoltan_Set_Param(zoltan_, "OBJ_WEIGHT_DIM", "1");
+  Zoltan_Set_Param(zoltan_, "RETURN_LISTS", "NONE");  // ownership comes from owner()
+  Zoltan_Set_Param(zoltan_, "KEEP_CUTS", "1");        // for the point and box queries
+  Zoltan_Set_Param(zoltan_, "RCB_REUSE", "1");        // the previous cuts seed a repartition
+  Zoltan_Set_Param(zoltan_, "IMBALANCE_TOL", "1.02");
   for (int d = 0; d < 3; ++d) own_lower_[d] = own_upper_[d] = 0;
 }
 
