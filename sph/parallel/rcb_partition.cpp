@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "shared_materials/checkpoint_archive.hpp"
+
 namespace ringfrag::sph {
 namespace {
 
@@ -135,6 +137,26 @@ bool RcbPartition::inside_own_region(const double* lower, const double* upper) c
     if (!(lower[d] > own_lower_[d] && upper[d] < own_upper_[d])) return false;
   }
   return true;
+}
+
+void RcbPartition::transfer(Archive& a) {
+  std::string state;
+  if (!a.is_loading()) {
+    state.resize(Zoltan_Serialize_Size(zoltan_));
+    check(Zoltan_Serialize(zoltan_, state.size(), state.data()), "Zoltan_Serialize");
+  }
+  a.io(state);
+  a.io(own_lower_);
+  a.io(own_upper_);
+  if (!a.is_loading()) return;
+  // Into this structure: Zoltan_Deserialize first sets LB_METHOD, which frees the RCB state
+  // there (the set-up's first partition). Not collective: a rank whose section fails to load
+  // can still tell the others (sph/checkpoint.cpp).
+  const int status = Zoltan_Deserialize(zoltan_, state.size(), state.data());
+  if (status != ZOLTAN_OK && status != ZOLTAN_WARN) {
+    throw InputError("checkpoint: Zoltan could not restore the RCB cuts (status " +
+                     std::to_string(status) + ")");
+  }
 }
 
 }  // namespace ringfrag::sph
