@@ -229,7 +229,8 @@ void Simulation<dim>::rebuild_neighbours() {
   flag_uniform_fluids();
   if (decomposition_) {
     for (std::size_t a = 0; a < p_.n_real; ++a) {
-      cost_[a] = 1.0 + static_cast<double>(search_.end(a) - search_.begin(a));
+      // (the candidates: the selection, and so end(a), comes later in the step)
+      cost_[a] = 1.0 + static_cast<double>(search_.candidates_end(a) - search_.candidates_begin(a));
     }
   }
   ++profile_.neighbour_builds;
