@@ -175,9 +175,10 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
                *smoothing = in.smoothing_length, *sound_speed = in.sound_speed, *volume = in.volume,
                *distance2 = in.distance2, *gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
-  double weighted[dim * dim] = {};
-  double divergence = 0, heating = 0, max_mu = 0;
-#pragma omp simd reduction(+ : weighted[:dim * dim], divergence, heating) reduction(max : max_mu)
+  // A fluid's stress is -p I, so its stress power needs only the trace of `weighted`: one
+  // sum instead of dim^2 (the accumulators no longer spill out of the registers).
+  double work = 0, divergence = 0, heating = 0, max_mu = 0;
+#pragma omp simd reduction(+ : work, divergence, heating) reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     double x_ab[dim], dv[dim], grad[dim];
@@ -189,8 +190,7 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
       v_dot_x -= dv[d] * x_ab[d];
       dv_grad += dv[d] * grad[d];
     }
-    for (int i = 0; i < dim; ++i)
-      for (int j = 0; j < dim; ++j) weighted[i * dim + j] += mb * dv[i] * grad[j];
+    work += dv_grad;
     divergence += volume[b] * dv_grad;
     const double mu =
         pair_detail::approach_rate(v_dot_x, distance2[k], 0.5 * (centre.h + smoothing[b]));
@@ -200,9 +200,8 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
     heating -= 0.5 * mb * pi_ab * dv_grad;
     max_mu = std::max(max_mu, -mu);  // mu <= 0
   }
-  RateSums<dim> s;
-  for (int i = 0; i < dim; ++i)
-    for (int j = 0; j < dim; ++j) s.weighted[i][j] = weighted[i * dim + j];
+  RateSums<dim> s;  // weighted: isotropic with the trace m_b sum (v_b - v_a) . grad W
+  for (int i = 0; i < dim; ++i) s.weighted[i][i] = mb * work / dim;
   s.divergence = divergence;
   s.viscous_heating = heating;
   s.max_mu = max_mu;

@@ -1,6 +1,7 @@
 // The vectorised pair sums of Eq. 1 (sph/pair_sums.hpp) against analytic properties:
 // a linear velocity field gives its exact gradient through the corrected sums, the symmetric
-// momentum equation conserves momentum, and the uniform-fluid sums agree with the general ones.
+// momentum equation conserves momentum, and the uniform-fluid sums agree with the general ones
+// (the stress power up to its trace, all that a fluid's isotropic stress contracts with).
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -224,10 +225,20 @@ TEST(PairSums, UniformFluidSumsAgreeWithTheGeneralSums) {
     EXPECT_NEAR(fluid.viscous_heating, general.viscous_heating,
                 1e-12 * std::fabs(general.viscous_heating) + 1e-300);
     EXPECT_DOUBLE_EQ(fluid.max_mu, general.max_mu);
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        EXPECT_NEAR(fluid.weighted[i][j], general.weighted[i][j],
-                    1e-12 * std::fabs(general.weighted[i][j]) + 1e-9);
+    // A fluid's stress is -p I: its stress power -p tr(W) / rho^2 needs only the trace, which
+    // the fast path returns as an isotropic W.
+    double trace_general = 0, trace_fluid = 0;
+    for (int i = 0; i < 3; ++i) {
+      trace_general += general.weighted[i][i];
+      trace_fluid += fluid.weighted[i][i];
+      for (int j = 0; j < 3; ++j) {
+        if (j != i) {
+          EXPECT_EQ(fluid.weighted[i][j], 0.0);
+        }
+      }
+      EXPECT_NEAR(fluid.weighted[i][i], fluid.weighted[0][0], 1e-15 * std::fabs(trace_fluid));
+    }
+    EXPECT_NEAR(trace_fluid, trace_general, 1e-12 * std::fabs(trace_general) + 1e-9);
     const ForceSums<3> f_general = force_sums<3>(in, a, c.begin[a], c.end[a]);
     const ForceSums<3> f_fluid = uniform_fluid_force_sums<3>(in, a, c.begin[a], c.end[a]);
     for (int d = 0; d < 3; ++d) {
