@@ -24,7 +24,7 @@ namespace ringfrag {
 class Parameters;
 
 /// Raised with every change of what a checkpoint holds; older files are then refused.
-constexpr std::uint32_t kCheckpointFormat = 1;
+constexpr std::uint32_t kCheckpointFormat = 2;  ///< 2: SPH profile with particle-steps
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {

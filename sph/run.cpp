@@ -403,6 +403,8 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
   double exchange_totals[5] = {exchange.seconds, exchange.bytes_sent, peak_memory_bytes(),
                                exchange.remote_ghosts, static_cast<double>(exchange.migrated)};
   ranks.sum(exchange_totals + 1, 4);  // bytes, memory, ghosts, migrated: all ranks; seconds: 0's
+  double particle_steps = sim.profile().particle_steps;  // active particles only
+  ranks.sum(&particle_steps, 1);
   const std::string bar =
       bar_dimensions(sim.particles(), scene.name, scene.settings.particle_spacing);
   RankZeroFile summary(ranks, dir / "summary.json");
@@ -421,8 +423,8 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
   }
   s << ",\n  \"end_time_s\": " << sim.time() << ",\n  \"wall_time_s\": " << wall
     << ",\n  \"n_particles\": " << n_particles << ",\n  \"n_steps\": " << sim.steps()
-    << ",\n  \"particle_steps_per_s\": "
-    << (wall > 0 ? static_cast<double>(n_particles) * sim.steps() / wall : 0.0) << bar
+    << ",\n  \"particle_steps\": " << particle_steps
+    << ",\n  \"particle_steps_per_s\": " << (wall > 0 ? particle_steps / wall : 0.0) << bar
     << ",\n  \"peak_memory_bytes_per_particle\": " << exchange_totals[2] / n_particles
     << ",\n  \"threads\": " << thread_count() << ",\n  \"ranks\": " << ranks.size()
     << ",\n  \"energy_error_rel\": " << max_energy_error

@@ -115,12 +115,15 @@ void Simulation<dim>::step(double dt) {
   }
   auto start = Clock::now();
   const std::size_t n = p_.n_real;
-#pragma omp parallel for
+  long active = 0;
+#pragma omp parallel for reduction(+ : active)
   for (std::size_t a = 0; a < n; ++a) {
+    active += p_.active[a] != 0;
     if (!p_.active[a] || p_.fixed[a]) continue;
     p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 1. kick
     p_.position[a] += dt * p_.velocity[a];            // 2. drift
   }
+  profile_.particle_steps += static_cast<double>(active);
   wrap_and_remove_escaped();
   time_ += dt;
   profile_.other += seconds_since(start);

@@ -152,6 +152,9 @@ class Simulation {
   struct Profile {
     double neighbours = 0, pair_loops = 0, material = 0, other = 0;
     long neighbour_builds = 0;  ///< candidate-list rebuilds (the other steps reuse them)
+    /// Sum over the steps of the active real particles (of this rank): the work done, which
+    /// falls below particles x steps once products leave the domain.
+    double particle_steps = 0;
   };
   const Profile& profile() const { return profile_; }
 
