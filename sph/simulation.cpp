@@ -15,6 +15,15 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// The spacing of a particle of volume V in dim dimensions, V^(1/dim) (cbrt and sqrt cost a
+/// fraction of pow, which took 3 % of a ring run).
+template <int dim>
+double spacing_of(double volume) {
+  if constexpr (dim == 3) return std::cbrt(volume);
+  if constexpr (dim == 2) return std::sqrt(volume);
+  return volume;
+}
+
 /// The dim x dim block of a 3x3 tensor times a vector.
 template <int dim>
 Vec<dim> apply(const Tensor3& t, const Vec<dim>& v) {
@@ -453,8 +462,7 @@ void Simulation<dim>::update_materials(double dt) {
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
         const double h0 = settings_.smoothing_factor * settings_.particle_spacing;
-        const double h =
-            settings_.smoothing_factor * std::pow(p_.mass[a] / p_.density[a], 1.0 / dim);
+        const double h = settings_.smoothing_factor * spacing_of<dim>(p_.mass[a] / p_.density[a]);
         p_.smoothing_length[a] = std::clamp(h, 0.5 * h0, settings_.max_smoothing_growth * h0);
       }
       DeformationStep step;
