@@ -39,6 +39,7 @@ add_library(ringfrag_sph STATIC
   fragments.cpp
   diagnostics.cpp
   run.cpp
+  thread_wait.cpp
   scenes/common.cpp
   scenes/dispatch.cpp
   scenes/one_dimensional.cpp

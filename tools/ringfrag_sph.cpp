@@ -9,6 +9,7 @@
 
 #include "shared_materials/parameters.hpp"
 #include "sph/run.hpp"
+#include "sph/thread_wait.hpp"
 
 namespace {
 
@@ -72,6 +73,7 @@ ringfrag::sph::RunOptions parse(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ringfrag::sph::shorten_openmp_spin_wait(argv);  // may re-execute the program, once
   // MPI calls come from the main thread only, outside the OpenMP parallel regions.
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
