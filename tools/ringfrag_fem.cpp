@@ -1,11 +1,11 @@
 // ringfrag-fem: the deal.II FE cross-verification model (see fem/run.hpp for its outputs).
 #include <deal.II/base/mpi.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "fem/run.hpp"
+#include "shared_materials/command_line.hpp"
 #include "shared_materials/parameters.hpp"
 
 namespace {
@@ -23,41 +23,17 @@ Exit status: 0 completed, 1 numerical failure, 2 bad input, 128 + signal number 
 SIGTERM/SIGINT after writing a checkpoint.
 )";
 
-double positive(const std::string& option, const std::string& text) {
-  double v = 0;
-  if (!ringfrag::parse_finite_number(text, v) || !(v > 0))
-    throw ringfrag::InputError(option + " expects a positive number, got '" + text + "'");
-  return v;
-}
-
-ringfrag::fem::RunOptions parse(int argc, char** argv) {
-  ringfrag::fem::RunOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw ringfrag::InputError("option " + arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (arg == "-o")
-      o.output_dir = value();
-    else if (arg == "--h")
-      o.element_size = positive(arg, value());
-    else if (arg == "--end-time")
-      o.end_time = positive(arg, value());
-    else if (arg == "--set")
-      o.sets.push_back(value());
-    else if (arg == "--restart")
-      o.restart_file = value();
-    else if (!arg.empty() && arg[0] != '-' && o.case_file.empty())
-      o.case_file = arg;
-    else
-      throw ringfrag::InputError("unknown option '" + arg + "' (see --help)");
-  }
-  if (o.case_file.empty()) throw ringfrag::InputError("no case file given (see --help)");
-  return o;
+/// The options of kUsage into RunOptions; false after --help.
+bool parse(int argc, char** argv, ringfrag::fem::RunOptions& o) {
+  using ringfrag::positive_number;
+  ringfrag::CommandLine line;
+  line.option("-o", [&](const std::string& v) { o.output_dir = v; });
+  line.option("--h", [&](const std::string& v) { o.element_size = positive_number("--h", v); });
+  line.option("--end-time",
+              [&](const std::string& v) { o.end_time = positive_number("--end-time", v); });
+  line.option("--set", [&](const std::string& v) { o.sets.push_back(v); });
+  line.option("--restart", [&](const std::string& v) { o.restart_file = v; });
+  return line.parse(argc, argv, kUsage, o.case_file);
 }
 
 }  // namespace
@@ -65,7 +41,8 @@ ringfrag::fem::RunOptions parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   try {
-    return ringfrag::fem::run(parse(argc, argv), MPI_COMM_WORLD);
+    ringfrag::fem::RunOptions options;
+    return parse(argc, argv, options) ? ringfrag::fem::run(options, MPI_COMM_WORLD) : 0;
   } catch (const ringfrag::InputError& e) {
     std::cerr << "ringfrag-fem: " << e.what() << '\n';
     return 2;

@@ -3,10 +3,10 @@
 // OpenMP threads; started without mpirun it is one rank.
 #include <mpi.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <string>
 
+#include "shared_materials/command_line.hpp"
 #include "shared_materials/parameters.hpp"
 #include "sph/run.hpp"
 #include "sph/thread_wait.hpp"
@@ -27,47 +27,21 @@ Exit status: 0 completed, 1 numerical failure, 2 bad input, 128 + signal number 
 SIGTERM/SIGINT after writing a checkpoint.
 )";
 
-double number(const std::string& option, const std::string& text) {
-  double v = 0;
-  if (!ringfrag::parse_finite_number(text, v) || !(v > 0)) {
-    throw ringfrag::InputError(option + " expects a positive number, got '" + text + "'");
-  }
-  return v;
-}
-
-ringfrag::sph::RunOptions parse(int argc, char** argv) {
-  ringfrag::sph::RunOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw ringfrag::InputError("option " + arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "-h" || arg == "--help") {
-      std::cout << kUsage;
-      MPI_Finalize();
-      std::exit(0);
-    } else if (arg == "-o")
-      o.output_dir = value();
-    else if (arg == "--dx")
-      o.dx = number(arg, value());
-    else if (arg == "--end-time")
-      o.end_time = number(arg, value());
-    else if (arg == "--threads")
-      o.threads = static_cast<int>(number(arg, value()));
-    else if (arg == "--set")
-      o.sets.push_back(value());
-    else if (arg == "--no-plot")
-      o.plots = false;
-    else if (arg == "--restart")
-      o.restart_file = value();
-    else if (!arg.empty() && arg[0] != '-' && o.case_file.empty())
-      o.case_file = arg;
-    else
-      throw ringfrag::InputError("unknown option '" + arg + "' (see --help)");
-  }
-  if (o.case_file.empty()) throw ringfrag::InputError("no case file given (see --help)");
-  return o;
+/// The options of kUsage into RunOptions; false after --help.
+bool parse(int argc, char** argv, ringfrag::sph::RunOptions& o) {
+  using ringfrag::positive_number;
+  ringfrag::CommandLine line;
+  line.option("-o", [&](const std::string& v) { o.output_dir = v; });
+  line.option("--dx", [&](const std::string& v) { o.dx = positive_number("--dx", v); });
+  line.option("--end-time",
+              [&](const std::string& v) { o.end_time = positive_number("--end-time", v); });
+  line.option("--threads", [&](const std::string& v) {
+    o.threads = static_cast<int>(positive_number("--threads", v));
+  });
+  line.option("--set", [&](const std::string& v) { o.sets.push_back(v); });
+  line.option("--restart", [&](const std::string& v) { o.restart_file = v; });
+  line.flag("--no-plot", [&] { o.plots = false; });
+  return line.parse(argc, argv, kUsage, o.case_file);
 }
 
 }  // namespace
@@ -82,7 +56,8 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   int code = 0;
   try {
-    code = ringfrag::sph::run_sph(parse(argc, argv));
+    ringfrag::sph::RunOptions options;
+    code = parse(argc, argv, options) ? ringfrag::sph::run_sph(options) : 0;
   } catch (const ringfrag::InputError& e) {
     // Every rank reads the same input and stops at the same entry: rank 0 says which.
     if (rank == 0) std::cerr << "ringfrag-sph: error: " << e.what() << "\n";

@@ -1,0 +1,34 @@
+// The command line of the solvers (tools/ringfrag_sph.cpp, tools/ringfrag_fem.cpp): a case
+// file and options, each option handled by the solver's own callback.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+namespace ringfrag {
+
+class CommandLine {
+ public:
+  /// An option followed by a value ("-o DIR").
+  void option(const std::string& name, std::function<void(const std::string&)> handle) {
+    options_[name] = std::move(handle);
+  }
+  /// An option without a value ("--no-plot").
+  void flag(const std::string& name, std::function<void()> handle) {
+    flags_[name] = std::move(handle);
+  }
+  /// Reads argv: the one argument that is not an option is the case file. Returns false after
+  /// printing `usage` for -h / --help. InputError for an unknown option, a missing value or no
+  /// case file.
+  bool parse(int argc, char** argv, const std::string& usage, std::string& case_file) const;
+
+ private:
+  std::map<std::string, std::function<void(const std::string&)>> options_;
+  std::map<std::string, std::function<void()>> flags_;
+};
+
+/// The value of a numeric option: a finite number > 0, else InputError naming the option.
+double positive_number(const std::string& option, const std::string& text);
+
+}  // namespace ringfrag
