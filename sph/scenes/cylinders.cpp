@@ -40,13 +40,24 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
   return copy;
 }
 
+/// Copy of the case with the study's uncorrected velocity gradient (Eq. 1) as its default. With
+/// the Randles-Libersky correction (the solver's default for strength materials) the 1:1 ring
+/// without damage broke into 8 pieces at 110 us, which a ring without a fracture model must not
+/// do (the study's Figure 1); uncorrected it stays one piece to 120 us (docs/sph.md, "Velocity-
+/// gradient correction in the rings").
+Parameters with_uncorrected_gradient(const Parameters& p) {
+  Parameters copy = p;
+  set_default(copy, "gradient correction", "false");
+  return copy;
+}
+
 }  // namespace
 
 Scene<3> build_ring(const Parameters& parameters) {
   const ringfrag::RingDimensions d = read_ring_dimensions(parameters);
   // Point initiation on the axis at the free end of the 45 mm extension (REFERENCE.md section 1).
   const Parameters p = with_default_detonation_point(
-      parameters, "0, 0, " + std::to_string(-d.charge_extension_left));
+      with_uncorrected_gradient(parameters), "0, 0, " + std::to_string(-d.charge_extension_left));
   Scene<3> s = start_scene<3>("ring", p, 1.5e-3, 120e-6);
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
@@ -85,7 +96,9 @@ Scene<3> build_ring(const Parameters& parameters) {
   return s;
 }
 
-Scene<3> build_ring_pressure(const Parameters& p) {
+Scene<3> build_ring_pressure(const Parameters& parameters) {
+  // The same formulation as the ring on its charge, so the two loadings compare like for like.
+  const Parameters p = with_uncorrected_gradient(parameters);
   const ringfrag::RingDimensions d = read_ring_dimensions(p);
   Scene<3> s = start_scene<3>("ring pressure", p, 1.5e-3, 30e-6);
   const double dx = s.settings.particle_spacing;
