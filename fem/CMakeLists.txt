@@ -3,8 +3,9 @@
 # one layout on both sides.
 set_property(DIRECTORY PROPERTY COMPILE_OPTIONS -Wall -Wextra)
 
-# The hexahedron kinematics are plain Eigen (unit-tested without deal.II).
-add_library(ringfrag_hexahedron STATIC hexahedron.cpp mesh.cpp)
+# The hexahedron kinematics, meshes and the element failure rule are plain Eigen (unit-tested
+# without deal.II).
+add_library(ringfrag_hexahedron STATIC hexahedron.cpp mesh.cpp erosion.cpp)
 target_link_libraries(ringfrag_hexahedron PUBLIC ringfrag_materials)
 
 file(GLOB RINGFRAG_FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model.cpp

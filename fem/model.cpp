@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fem/erosion.hpp"
+
 namespace ringfrag::fem {
 
 using namespace dealii;
@@ -332,7 +334,6 @@ void ExplicitModel::advance_points(Element& e, const HexGeometry& mid,
                                    double density, double length, double dt) {
   std::array<Tensor3, kPoints> stress;
   double sound_speed = 0;
-  bool all_failed = true;
   for (int q = 0; q < kPoints; ++q) {
     const double work_per_mass = dt * mid.volume_weight[q] / e.point_mass[q];
     DeformationStep step;
@@ -345,7 +346,6 @@ void ExplicitModel::advance_points(Element& e, const HexGeometry& mid,
     const StressUpdate up = material_.update(step, e.state[q]);
     stress[q] = up.cauchy_stress;
     sound_speed = std::max(sound_speed, up.sound_speed);
-    all_failed = all_failed && e.state[q].failed;
   }
   // Bulk viscosity (LS-DYNA): q = rho l (Q2 l tr(D)^2 - Q1 c tr(D)) in compression.
   const double viscous_pressure =
@@ -360,7 +360,7 @@ void ExplicitModel::advance_points(Element& e, const HexGeometry& mid,
     e.stress[q] = updated;
   }
   e.sound_speed = sound_speed;
-  if (all_failed) erode(e, false);
+  if (erodes_by_failure(e.state, settings_.erosion_failed_points)) erode(e, false);
 }
 
 void ExplicitModel::share_exposure() {

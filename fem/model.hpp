@@ -47,6 +47,9 @@ struct ModelSettings {
   bool plane_strain = false;
   /// A rigid frictionless wall at z = 0 that nodes may leave but not cross (Taylor bar).
   bool rigid_wall = false;
+  /// Failed points (D >= D_c) that erode an element, 1 ... kPoints (fem/erosion.hpp; LS-DYNA
+  /// *MAT_ADD_EROSION NUMFIP). Default and the measurements behind it: docs/fem.md, "Erosion".
+  int erosion_failed_points = 1;
 };
 
 /// Pressure [Pa] on a bore face at time t [s], given the face centre now and at t = 0 [m].
@@ -98,9 +101,9 @@ class ExplicitModel {
   double time_step() const { return stable_time_step_; }
   long steps() const { return steps_; }
   unsigned long n_elements() const { return n_elements_global_; }
-  unsigned long n_eroded() const;  ///< all ranks
-  unsigned long n_eroded_by_distortion() const;
-  double first_erosion_time() const;  ///< all ranks; -1 if none
+  unsigned long n_eroded() const;                ///< all ranks
+  unsigned long n_eroded_by_distortion() const;  ///< inverted (det J <= 0); the rest by failure
+  double first_erosion_time() const;             ///< all ranks; -1 if none
   double total_mass() const { return total_mass_; }
 
   RingMeasures measure() const;

@@ -268,6 +268,8 @@ int run(const RunOptions& options, MPI_Comm comm) {
              << "  \"element_size_m\": " << json_number(scene.element_size) << ",\n"
              << "  \"n_eroded\": " << eroded << ",\n"
              << "  \"n_eroded_by_distortion\": " << distorted << ",\n"
+             << "  \"n_eroded_by_failure\": " << eroded - distorted << ",\n"
+             << "  \"erosion_failed_points\": " << scene.settings.erosion_failed_points << ",\n"
              << "  \"first_erosion_time_s\": "
              << json_number(first_erosion < 0 ? NAN : first_erosion) << ",\n"
              << "  \"eroded_mass_fraction\": " << json_number(m.eroded_mass_fraction) << ",\n"

@@ -18,6 +18,18 @@ ModelSettings read_settings(const Scope& fem) {
   s.viscosity_quadratic = fem.get({"bulk viscosity quadratic", s.viscosity_quadratic, 0, 10, "-",
                                    "LS-DYNA *CONTROL_BULK_VISCOSITY Q2 default"});
   s.damping = fem.get({"damping", 0.0, 0, 1e9, "1/s", "mass-proportional; quasi-static checks"});
+  // The number of failed points (D >= D_c) that erodes an element [-], 1 ... 8: LS-DYNA
+  // *MAT_ADD_EROSION NUMFIP (default 1). 8 (all) let elements with failed, strengthless points
+  // tangle and erode by inversion instead (3750 of 3750 at h = 1 mm); the default's
+  // measurements: docs/fem.md, "Erosion".
+  const double failed_points =
+      fem.get({"erosion failed points", double(s.erosion_failed_points), 1, kPoints, "-",
+               "LS-DYNA *MAT_ADD_EROSION NUMFIP; docs/fem.md, Erosion"});
+  if (failed_points != std::floor(failed_points)) {
+    throw InputError("parameter 'fem/erosion failed points' must be an integer, got " +
+                     fem.get_string("erosion failed points", ""));
+  }
+  s.erosion_failed_points = static_cast<int>(failed_points);
   return s;
 }
 

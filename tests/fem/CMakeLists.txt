@@ -1,6 +1,7 @@
-# FE model tests: the element kinematics (gtest, no deal.II) and the verification scenes at a
-# small size (python checks running build/bin/ringfrag-fem, some on 2 MPI ranks).
-add_executable(ringfrag-fem-tests test_hexahedron.cpp)
+# FE model tests: the element kinematics and failure rule (gtest, no deal.II) and the
+# verification scenes at a small size (python checks running build/bin/ringfrag-fem, some on
+# 2 MPI ranks).
+add_executable(ringfrag-fem-tests test_hexahedron.cpp test_erosion.cpp)
 target_link_libraries(ringfrag-fem-tests PRIVATE ringfrag_hexahedron GTest::gtest_main)
 gtest_discover_tests(ringfrag-fem-tests DISCOVERY_TIMEOUT 60)
 

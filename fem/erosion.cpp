@@ -1,0 +1,16 @@
+#include "fem/erosion.hpp"
+
+#include <algorithm>
+
+namespace ringfrag::fem {
+
+int failed_point_count(const std::array<MaterialState, kPoints>& points) {
+  return static_cast<int>(
+      std::count_if(points.begin(), points.end(), [](const MaterialState& s) { return s.failed; }));
+}
+
+bool erodes_by_failure(const std::array<MaterialState, kPoints>& points, int failed_points) {
+  return failed_point_count(points) >= failed_points;
+}
+
+}  // namespace ringfrag::fem
