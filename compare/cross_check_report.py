@@ -8,6 +8,7 @@ import json
 import os
 import shutil
 import sys
+from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,20 @@ def pct(text):
 
 def micro(text):
     return f"{1e6 * float(text):.2f}" if text not in ("", None) else "none"
+
+
+def written(path):
+    """UTC time a run's summary.json was written (a cached run keeps its date)."""
+    return datetime.fromtimestamp(path.stat().st_mtime, timezone.utc).strftime("%Y-%m-%d %H:%M")
+
+
+def fe_erosion(summary):
+    """Eroded mass [%], and the eroded elements by failure / by inversion (docs/fem.md)."""
+    eroded, inverted = summary["n_eroded"], summary["n_eroded_by_distortion"]
+    by_failure = summary.get("n_eroded_by_failure", eroded - inverted)
+    rule = summary.get("erosion_failed_points", 8)  # before the switch: all 8 points
+    return (f"{100 * summary['eroded_mass_fraction']:.1f} | {by_failure} / {inverted} "
+            f"of {summary['n_elements']} | {rule}")
 
 
 def whole_run_difference(fe_dir, sph_dir, column="ring_mean_radial_velocity_mps"):
@@ -52,23 +67,29 @@ def main():
           "within 10 %.\n")
     print("| ring | velocity L2 [%] | hoop stress L2 [%] | window [µs] | FE first erosion [µs] | "
           "SPH first failure [µs] | velocity L2, whole run [%] | FE v(end) [m/s] | "
-          "SPH v(end) [m/s] | FE / SPH wall [s] |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "SPH v(end) [m/s] | FE eroded mass [%] | FE eroded by failure / inversion | "
+          "FE failed points rule | FE / SPH wall [s] |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    dates = []
     for ring in rings:
         m = metrics(out / ring / "compare")
         fe, sph = m["FE"], m["SPH"]
-        wall = [json.loads((out / ring / k / "summary.json").read_text())["wall_time_s"]
-                for k in ("fem", "sph")]
+        summaries = [json.loads((out / ring / k / "summary.json").read_text())
+                     for k in ("fem", "sph")]
+        wall = [x["wall_time_s"] for x in summaries]
+        dates.append(f"{ring} FE {written(out / ring / 'fem' / 'summary.json')}, "
+                     f"SPH {written(out / ring / 'sph' / 'summary.json')}")
         print(f"| {ring} | {pct(sph['velocity_rel_l2'])} | {pct(sph['hoop_rel_l2'])} | "
               f"{micro(sph['window_end_s'])} | {micro(fe['first_failure_time_s'])} | "
               f"{micro(sph['first_failure_time_s'])} | "
               f"{100 * whole_run_difference(out / ring / 'fem', out / ring / 'sph'):.2f} | "
               f"{float(fe['terminal_velocity_mps']):.0f} | "
-              f"{float(sph['terminal_velocity_mps']):.0f} | {wall[0]:.0f} / {wall[1]:.0f} |")
+              f"{float(sph['terminal_velocity_mps']):.0f} | {fe_erosion(summaries[0])} | "
+              f"{wall[0]:.0f} / {wall[1]:.0f} |")
         for name in ("expansion", "hoop_stress"):
             shutil.copy(out / ring / "compare" / f"{name}.png",
                         figures / f"cross_check_{ring}_{name}.png")
-    print()
+    print(f"\nRuns (summary.json written, UTC): {'; '.join(dates)}.\n")
     for ring in rings:
         print(f"![{ring} expansion]({link}/cross_check_{ring}_expansion.png)\n")
         print(f"![{ring} hoop stress]({link}/cross_check_{ring}_hoop_stress.png)\n")
