@@ -29,11 +29,19 @@ add_test(NAME cli.fem_rejects_the_explosive_scene
          COMMAND ringfrag-fem ${PROJECT_SOURCE_DIR}/cases/ring_1x1.prm -o ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli.fem_rejects_the_explosive_scene PROPERTIES
   PASS_REGULAR_EXPRESSION "scene 'ring' models the explosive charge.*ring_\\*_pressure.prm")
-add_test(NAME cli.fem_rejects_out_of_range_safety_factor
-         COMMAND ringfrag-fem ${PROJECT_SOURCE_DIR}/cases/ring_1x1_pressure.prm
-                 --set "fem/safety factor=3" -o ${CMAKE_CURRENT_BINARY_DIR}/cli)
-set_tests_properties(cli.fem_rejects_out_of_range_safety_factor PROPERTIES
-  PASS_REGULAR_EXPRESSION "'fem/safety factor' = 3 is out of range; allowed: \\[0.01, 1\\]")
+# cli.NAME: the 1:1 pressure ring with --set ASSIGNMENT stops with a message matching MESSAGE.
+function(ringfrag_fem_rejects name assignment message)
+  add_test(NAME cli.${name}
+           COMMAND ringfrag-fem ${PROJECT_SOURCE_DIR}/cases/ring_1x1_pressure.prm
+                   --set "${assignment}" -o ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+endfunction()
+ringfrag_fem_rejects(fem_rejects_out_of_range_safety_factor "fem/safety factor=3"
+  "'fem/safety factor' = 3 is out of range; allowed: \\[0.01, 1\\]")
+ringfrag_fem_rejects(fem_rejects_out_of_range_erosion_failed_points "fem/erosion failed points=9"
+  "'fem/erosion failed points' = 9 is out of range; allowed: \\[1, 8\\]")
+ringfrag_fem_rejects(fem_rejects_fractional_erosion_failed_points "fem/erosion failed points=2.5"
+  "'fem/erosion failed points' must be an integer, got 2.5")
 add_test(NAME cli.fem_rejects_unknown_option
          COMMAND ringfrag-fem ${PROJECT_SOURCE_DIR}/cases/ring_1x1_pressure.prm --dx 1e-3)
 set_tests_properties(cli.fem_rejects_unknown_option PROPERTIES
