@@ -167,12 +167,6 @@ class NeighbourSearch {
   }
   /// Saves or restores the candidate lists (sph/checkpoint.cpp).
   void transfer(Archive& archive);
-  std::size_t memory_bytes() const {
-    return (candidates_.capacity() + neighbours_.capacity()) * 4 + distance2_.capacity() * 8 +
-           (offset_.capacity() + end_.capacity()) * 8 + sorted_.capacity() * 4 +
-           cell_start_.capacity() * 4 + sorted_smoothing_.capacity() * 8 * (dim + 1) +
-           (built_position_.capacity() * dim + built_smoothing_.capacity()) * 8;
-  }
 
  private:
   /// The neighbours of particle a among its candidates, written from offset_[a] on, in the
