@@ -49,6 +49,8 @@ endif()
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(shared_materials)
+add_subdirectory(run_support)
+add_subdirectory(tools)
 add_subdirectory(sph)
 
 # The FE cross-verification model (fem/) needs deal.II 9.4 with MPI, p4est and Trilinos.

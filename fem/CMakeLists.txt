@@ -6,7 +6,7 @@ set_property(DIRECTORY PROPERTY COMPILE_OPTIONS -Wall -Wextra)
 # The hexahedron kinematics, meshes and the element failure rule are plain Eigen (unit-tested
 # without deal.II).
 add_library(ringfrag_hexahedron STATIC hexahedron.cpp mesh.cpp erosion.cpp)
-target_link_libraries(ringfrag_hexahedron PUBLIC ringfrag_materials)
+target_link_libraries(ringfrag_hexahedron PUBLIC ringfrag_materials ringfrag_run_support)
 
 file(GLOB RINGFRAG_FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/scenes.cpp ${CMAKE_CURRENT_SOURCE_DIR}/run.cpp

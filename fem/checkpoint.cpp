@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "shared_materials/material_state_archive.hpp"
+#include "run_support/material_state_archive.hpp"
 
 namespace ringfrag::fem {
 namespace {

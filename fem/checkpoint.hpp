@@ -1,7 +1,7 @@
 // Checkpoint and restart of an FE run (docs/checkpoint.md).
 //
 // One file for all ranks: each rank's state is one section, gathered on rank 0, which writes
-// the file atomically (shared_materials/checkpoint_file.hpp). A rank's section holds, in its
+// the file atomically (run_support/checkpoint_file.hpp). A rank's section holds, in its
 // locally owned order, the nodal displacement, velocity, internal and external force (the
 // next step's acceleration) and exposure; per element its cell number (checked), every
 // quadrature point's MaterialState, stress and specific energy, its loaded faces, sound speed
@@ -16,8 +16,8 @@
 #include <functional>
 
 #include "fem/model.hpp"
-#include "shared_materials/checkpoint_archive.hpp"
-#include "shared_materials/checkpoint_file.hpp"
+#include "run_support/checkpoint_archive.hpp"
+#include "run_support/checkpoint_file.hpp"
 
 namespace ringfrag::fem {
 

@@ -14,8 +14,8 @@
 
 #include "fem/checkpoint.hpp"
 #include "fem/scenes.hpp"
-#include "shared_materials/atomic_file.hpp"
-#include "shared_materials/stop_signal.hpp"
+#include "run_support/atomic_file.hpp"
+#include "run_support/stop_signal.hpp"
 
 namespace ringfrag::fem {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "shared_materials/bore_pressure.hpp"
-#include "shared_materials/ring_dimensions.hpp"
+#include "run_support/ring_dimensions.hpp"
 
 namespace ringfrag::fem {
 namespace {

@@ -51,7 +51,7 @@ add_library(ringfrag_sph STATIC
   parallel/rcb_partition.cpp
   parallel/domain_decomposition.cpp
   parallel/distributed_fragments.cpp)
-target_link_libraries(ringfrag_sph PUBLIC ringfrag_materials ringfrag_sph_output OpenMP::OpenMP_CXX
+target_link_libraries(ringfrag_sph PUBLIC ringfrag_materials ringfrag_run_support ringfrag_sph_output OpenMP::OpenMP_CXX
                                           MPI::MPI_CXX PRIVATE ringfrag::zoltan)
 # sqrt need not set errno: without this the pair loops with a sqrt do not vectorise.
 target_compile_options(ringfrag_sph PRIVATE -fno-math-errno)

@@ -4,8 +4,8 @@
 #include <exception>
 #include <functional>
 
-#include "shared_materials/checkpoint_archive.hpp"
-#include "shared_materials/material_state_archive.hpp"
+#include "run_support/checkpoint_archive.hpp"
+#include "run_support/material_state_archive.hpp"
 #include "sph/parallel/domain_decomposition.hpp"
 #include "sph/parallel/rcb_partition.hpp"
 

@@ -20,7 +20,7 @@
 #include <filesystem>
 #include <string>
 
-#include "shared_materials/checkpoint_file.hpp"
+#include "run_support/checkpoint_file.hpp"
 #include "sph/diagnostics.hpp"
 #include "sph/output/snapshot_writer.hpp"
 #include "sph/parallel/ranks.hpp"

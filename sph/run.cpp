@@ -18,8 +18,8 @@
 #include <omp.h>
 #endif
 
-#include "shared_materials/atomic_file.hpp"
-#include "shared_materials/stop_signal.hpp"
+#include "run_support/atomic_file.hpp"
+#include "run_support/stop_signal.hpp"
 #include "sph/checkpoint.hpp"
 #include "sph/diagnostics.hpp"
 #include "sph/fragments.hpp"

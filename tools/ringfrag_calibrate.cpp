@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "shared_materials/driver/calibration.hpp"
+#include "tools/material_point/calibration.hpp"
 #include "shared_materials/hardening.hpp"
 #include "shared_materials/parameters.hpp"
 

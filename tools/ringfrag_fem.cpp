@@ -5,7 +5,7 @@
 #include <string>
 
 #include "fem/run.hpp"
-#include "shared_materials/command_line.hpp"
+#include "run_support/command_line.hpp"
 #include "shared_materials/parameters.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "shared_materials/driver/material_point.hpp"
+#include "tools/material_point/material_point.hpp"
 
 namespace {
 

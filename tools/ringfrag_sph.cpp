@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "shared_materials/command_line.hpp"
+#include "run_support/command_line.hpp"
 #include "shared_materials/parameters.hpp"
 #include "sph/run.hpp"
 #include "sph/thread_wait.hpp"

@@ -7,7 +7,7 @@
 #include <ostream>
 #include <string>
 
-#include "shared_materials/atomic_file.hpp"
+#include "run_support/atomic_file.hpp"
 #include "sph/parallel/ranks.hpp"
 
 namespace ringfrag::sph {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "shared_materials/checkpoint_archive.hpp"
+#include "run_support/checkpoint_archive.hpp"
 
 namespace ringfrag::sph {
 namespace {

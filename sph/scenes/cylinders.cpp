@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "shared_materials/bore_pressure.hpp"
-#include "shared_materials/ring_dimensions.hpp"
+#include "run_support/ring_dimensions.hpp"
 
 namespace ringfrag::sph {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "shared_materials/driver/calibration.hpp"
+#include "tools/material_point/calibration.hpp"
 
 namespace ringfrag {
 namespace {

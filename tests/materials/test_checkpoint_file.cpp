@@ -9,9 +9,9 @@
 #include <fstream>
 #include <limits>
 
-#include "shared_materials/checkpoint_archive.hpp"
-#include "shared_materials/checkpoint_file.hpp"
-#include "shared_materials/material_state_archive.hpp"
+#include "run_support/checkpoint_archive.hpp"
+#include "run_support/checkpoint_file.hpp"
+#include "run_support/material_state_archive.hpp"
 #include "test_support.hpp"
 
 namespace ringfrag {

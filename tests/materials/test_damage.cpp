@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "shared_materials/driver/failure_strain.hpp"
+#include "tools/material_point/failure_strain.hpp"
 #include "test_support.hpp"
 
 namespace ringfrag {

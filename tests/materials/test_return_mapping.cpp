@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "shared_materials/driver/material_point.hpp"
+#include "tools/material_point/material_point.hpp"
 #include "test_support.hpp"
 
 namespace ringfrag {

@@ -1,4 +1,4 @@
-#include "shared_materials/ring_dimensions.hpp"
+#include "run_support/ring_dimensions.hpp"
 
 namespace ringfrag {
 

@@ -2,14 +2,14 @@
 // both solvers' checkpoints store it through this function.
 #pragma once
 
-#include "shared_materials/checkpoint_archive.hpp"
+#include "run_support/checkpoint_archive.hpp"
 #include "shared_materials/material_state.hpp"
 
 namespace ringfrag {
 
 inline void transfer(Archive& a, MaterialState& s) {
   // A new history variable must be added here (and the checkpoint format version raised,
-  // shared_materials/checkpoint_file.hpp), or a restart would silently reset it.
+  // run_support/checkpoint_file.hpp), or a restart would silently reset it.
   static_assert(sizeof(MaterialState) == sizeof(Tensor3) + 8 * sizeof(double) + 8,
                 "MaterialState changed: update transfer(Archive&, MaterialState&)");
   a.io(s.deviatoric_stress);

@@ -1,4 +1,4 @@
-#include "shared_materials/checkpoint_file.hpp"
+#include "run_support/checkpoint_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "shared_materials/checkpoint_archive.hpp"
+#include "run_support/checkpoint_archive.hpp"
 #include "shared_materials/parameters.hpp"
 
 namespace ringfrag {

@@ -1,4 +1,4 @@
-#include "shared_materials/driver/failure_strain.hpp"
+#include "tools/material_point/failure_strain.hpp"
 
 #include <cmath>
 #include <limits>

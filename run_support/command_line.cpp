@@ -1,4 +1,4 @@
-#include "shared_materials/command_line.hpp"
+#include "run_support/command_line.hpp"
 
 #include <iostream>
 

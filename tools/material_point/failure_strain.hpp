@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "shared_materials/driver/material_point.hpp"
+#include "tools/material_point/material_point.hpp"
 
 namespace ringfrag {
 

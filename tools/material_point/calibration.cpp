@@ -1,4 +1,4 @@
-#include "shared_materials/driver/calibration.hpp"
+#include "tools/material_point/calibration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <utility>
 
-#include "shared_materials/driver/material_point.hpp"
+#include "tools/material_point/material_point.hpp"
 #include "shared_materials/material.hpp"
 
 namespace ringfrag {

@@ -1,4 +1,4 @@
-#include "shared_materials/stop_signal.hpp"
+#include "run_support/stop_signal.hpp"
 
 #include <csignal>
 

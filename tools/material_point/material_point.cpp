@@ -1,4 +1,4 @@
-#include "shared_materials/driver/material_point.hpp"
+#include "tools/material_point/material_point.hpp"
 
 #include <cmath>
 #include <fstream>

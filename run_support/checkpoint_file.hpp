@@ -1,5 +1,5 @@
 // Checkpoint files of both solvers: a header saying what wrote the file, then one section per
-// MPI rank (each an Archive's bytes, shared_materials/checkpoint_archive.hpp).
+// MPI rank (each an Archive's bytes, run_support/checkpoint_archive.hpp).
 //
 //   "RINGFRAGCKPT"         12 bytes, the file type
 //   format version         uint32 (kCheckpointFormat); read before anything else
@@ -43,7 +43,7 @@ CheckpointIdentity checkpoint_identity(const std::string& solver,
 /// checkpoint is written whenever the simulated time passes a multiple of it. Default 0: no
 /// periodic checkpoints (a checkpoint of the 1:1 ring at the default resolution is tens of MB
 /// and most runs take minutes; long runs set it, docs/checkpoint.md). SIGTERM / SIGINT write
-/// one regardless (shared_materials/stop_signal.hpp).
+/// one regardless (run_support/stop_signal.hpp).
 double checkpoint_interval(const Parameters& parameters);
 
 /// The time of the next periodic checkpoint after `time`: the first of interval, 2 interval, ...

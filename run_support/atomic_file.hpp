@@ -20,7 +20,7 @@ class AtomicFile {
     out_.precision(10);
   }
   std::ofstream& stream() { return out_; }
-  /// Everything written so far (a checkpoint stores it, shared_materials/checkpoint_file.hpp).
+  /// Everything written so far (a checkpoint stores it, run_support/checkpoint_file.hpp).
   std::string contents() {
     out_.flush();
     std::ifstream in(temporary_, std::ios::binary);
