@@ -455,14 +455,15 @@ void ExplicitModel::update_whole_step_velocity() const {
 RingMeasures ExplicitModel::measure() const {
   update_whole_step_velocity();
   RingMeasures m;
-  m.time = time_;
+  m.ring.time = time_;
   // Pass 1: masses, mean radius and radial velocity, extents, energies.
   double mass = 0, eroded_mass = 0, radius_sum = 0, velocity_sum = 0, internal = 0;
   double outer_sum = 0, outer_count = 0, r_min = INFINITY, r_max = 0;
   double z_min = INFINITY, z_max = -INFINITY, node_r_max = 0;
   for (const Element& e : elements_) {
     for (int q = 0; q < kPoints; ++q) internal += e.point_mass[q] * e.energy[q];
-    for (const MaterialState& state : e.state) m.max_damage = std::max(m.max_damage, state.damage);
+    for (const MaterialState& state : e.state)
+      m.ring.max_damage = std::max(m.ring.max_damage, state.damage);
     if (e.eroded) {
       eroded_mass += e.mass;
       continue;
@@ -493,28 +494,29 @@ RingMeasures ExplicitModel::measure() const {
                    outer_sum, outer_count, kinetic,    external_work_, damping_work_};
   Utilities::MPI::sum(sums, comm_, sums);
   mass = sums[0];
-  m.eroded_mass_fraction = sums[1] / (sums[0] + sums[1]);
-  m.mean_radius = mass > 0 ? sums[2] / mass : 0.0;
-  m.mean_radial_velocity = mass > 0 ? sums[3] / mass : 0.0;
-  m.internal_energy = sums[4];
+  m.ring.failed_mass_fraction = sums[1] / (sums[0] + sums[1]);
+  m.ring.mean_radius = mass > 0 ? sums[2] / mass : 0.0;
+  m.ring.mean_radial_velocity = mass > 0 ? sums[3] / mass : 0.0;
+  m.ring.internal_energy = sums[4];
   m.outer_radius = sums[6] > 0 ? sums[5] / sums[6] : 0.0;
-  m.kinetic_energy = sums[7];
+  m.ring.kinetic_energy = sums[7];
+  m.ring.total_energy = m.ring.kinetic_energy + m.ring.internal_energy;
   m.external_work = sums[8];
   m.damping_work = sums[9];
-  m.max_damage = Utilities::MPI::max(m.max_damage, comm_);
+  m.ring.max_damage = Utilities::MPI::max(m.ring.max_damage, comm_);
   r_min = Utilities::MPI::min(r_min, comm_);
   r_max = Utilities::MPI::max(r_max, comm_);
   m.length = Utilities::MPI::max(z_max, comm_) - Utilities::MPI::min(z_min, comm_);
   m.max_radius = Utilities::MPI::max(node_r_max, comm_);
-  // Pass 2: hoop stress of the mid-wall third (elements within 1/6 of the wall of the mean
-  // radius, as the SPH solver's diagnostics), and the mean applied bore pressure.
-  const double band = (r_max - r_min) / 6.0;
+  // Pass 2: hoop stress of the mid-wall third (the elements whose centroid lies in it, by the
+  // rule both solvers share), and the mean applied bore pressure.
+  const MidWallBand band(m.ring.mean_radius, r_min, r_max);
   double hoop[] = {0, 0, 0, 0};  // hoop sum, points, p A sum, A sum
   for (const Element& e : elements_) {
     if (e.eroded) continue;
     const NodeVectors x = positions(e, 0.0);
     const Vector3 c = centroid(x);
-    if (std::fabs(radius_of(c) - m.mean_radius) <= band) {
+    if (band.contains(radius_of(c))) {
       for (int q = 0; q < kPoints; ++q) hoop[0] += hoop_component(e.stress[q], c);
       hoop[1] += kPoints;
     }
@@ -525,7 +527,7 @@ RingMeasures ExplicitModel::measure() const {
     }
   }
   Utilities::MPI::sum(hoop, comm_, hoop);
-  m.hoop_stress_mid = hoop[1] > 0 ? hoop[0] / hoop[1] : 0.0;
+  m.ring.hoop_stress_mid = hoop[1] > 0 ? hoop[0] / hoop[1] : 0.0;
   m.bore_pressure = hoop[3] > 0 ? hoop[2] / hoop[3] : 0.0;
   m.bore_force = hoop[2];
   return m;

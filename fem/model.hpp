@@ -24,6 +24,7 @@
 
 #include "fem/hexahedron.hpp"
 #include "fem/mesh.hpp"
+#include "run_support/ring_history.hpp"
 #include "shared_materials/material.hpp"
 
 namespace ringfrag {
@@ -58,21 +59,18 @@ using SurfacePressure =
 
 /// Global (all-rank) measures of the ring at one instant; columns of history.csv.
 struct RingMeasures {
-  double time = 0;
-  double mean_radius = 0;           ///< mass-weighted over non-eroded elements [m]
-  double mean_radial_velocity = 0;  ///< mass-weighted over non-eroded elements [m/s]
-  double hoop_stress_mid = 0;       ///< mean over the mid-wall third's points [Pa]
-  double max_damage = 0;            ///< over all points [-]
-  double eroded_mass_fraction = 0;  ///< [-]
-  double kinetic_energy = 0;        ///< [J]
-  double internal_energy = 0;       ///< incl. that of eroded elements, frozen at erosion [J]
-  double external_work = 0;         ///< of the bore pressure since t = 0 [J]
-  double damping_work = 0;          ///< dissipated by the damping and the wall's impacts [J]
-  double bore_pressure = 0;         ///< mean over the bore's loaded area [Pa]
-  double bore_force = 0;            ///< total of the bore faces' |force| [N]
-  double outer_radius = 0;          ///< mean radius of the outer surface's faces [m]
-  double length = 0;                ///< axial extent of the non-eroded mesh [m]
-  double max_radius = 0;            ///< largest node radius of the non-eroded mesh [m]
+  /// The columns both solvers write (run_support/ring_history.hpp), over the non-eroded mesh;
+  /// failed_mass_fraction is the eroded mass fraction, internal_energy includes that of eroded
+  /// elements, frozen at erosion, and the mid-wall hoop stress is the mean over the points of
+  /// the elements whose centroid lies in the mid-wall third.
+  RingHistory ring;
+  double external_work = 0;  ///< of the bore pressure since t = 0 [J]
+  double damping_work = 0;   ///< dissipated by the damping and the wall's impacts [J]
+  double bore_pressure = 0;  ///< mean over the bore's loaded area [Pa]
+  double bore_force = 0;     ///< total of the bore faces' |force| [N]
+  double outer_radius = 0;   ///< mean radius of the outer surface's faces [m]
+  double length = 0;         ///< axial extent of the non-eroded mesh [m]
+  double max_radius = 0;     ///< largest node radius of the non-eroded mesh [m]
 };
 
 /// One quadrature point's data for output (points.csv).
@@ -190,8 +188,8 @@ class ExplicitModel {
   double external_work_ = 0, damping_work_ = 0, total_mass_ = 0;
   double first_erosion_time_ = -1;
   long steps_ = 0;
-  long limiting_element_ = -1;
-  StepProfile profile_;  ///< coarse cell setting the last time step
+  long limiting_element_ = -1;  ///< coarse cell setting the last time step
+  StepProfile profile_;         ///< wall time of the parts of the steps
   unsigned long n_elements_global_ = 0, n_distorted_ = 0;
 };
 

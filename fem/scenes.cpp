@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "shared_materials/bore_pressure.hpp"
-#include "run_support/ring_dimensions.hpp"
+#include <cstdlib>
+#include <iostream>
+#include <map>
 
 namespace ringfrag::fem {
 namespace {
@@ -33,16 +33,14 @@ ModelSettings read_settings(const Scope& fem) {
   return s;
 }
 
-Scene start(const Parameters& p, const std::string& name, double element_size, double end_time,
-            double default_end_time) {
+}  // namespace
+
+Scene start_scene(const Parameters& p, const std::string& name, double default_end_time) {
   Scene s;
   s.name = name;
   const Scope fem(p, "fem");
-  s.element_size =
-      element_size > 0
-          ? element_size
-          : fem.get({"element size", 1.5e-3, 1e-5, 1, "m", "edge length of the hexahedra"});
-  s.end_time = end_time > 0 ? end_time : p.get_double_in("end time", default_end_time, 1e-12, 1e3);
+  s.element_size = fem.get({"element size", 1.5e-3, 1e-5, 1, "m", "edge length of the hexahedra"});
+  s.end_time = p.get_double_in("end time", default_end_time, 1e-12, 1e3);
   s.history_interval = p.get_double_in("history interval", s.end_time / 200, 1e-12, 1e3);
   s.snapshot_interval = p.get_double_in("snapshot interval", s.end_time / 4, 1e-12, 1e3);
   s.settings = read_settings(fem);
@@ -50,67 +48,25 @@ Scene start(const Parameters& p, const std::string& name, double element_size, d
   return s;
 }
 
-Scene ring_pressure(const Parameters& p, double h, double end_time) {
-  Scene s = start(p, "ring pressure", h, end_time, 30e-6);
-  const RingDimensions d = read_ring_dimensions(p);
-  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, d.height, s.element_size);
-  // The ring stands on z = 0 and the initiation point lies `charge extension left` below it,
-  // as in the SPH scene. V = (r / r_face0)^2 for each bore face: the ratio of its current to
-  // its initial radius, so the faceted bore starts at V = 1 exactly.
-  const std::shared_ptr<const BoreLoading> bore =
-      make_bore_pressure(Scope(p, "bore"), d.inner_radius, -d.charge_extension_left);
-  const double r0 = d.inner_radius;
-  s.bore_pressure = [bore, r0](double t, const Vector3& x, const Vector3& x0) {
-    const double ratio = std::hypot(x[0], x[1]) / std::hypot(x0[0], x0[1]);
-    return bore->pressure(t, x[2], r0 * ratio);
-  };
-  return s;
+std::map<std::string, SceneBuilder>& scene_builders() {
+  static std::map<std::string, SceneBuilder> builders;
+  return builders;
 }
 
-Scene plane_strain_ring(const Parameters& p, double h, double end_time) {
-  Scene s = start(p, "plane strain ring", h, end_time, 400e-6);
-  const RingDimensions d = read_ring_dimensions(p);
-  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, s.element_size, s.element_size);
-  s.settings.plane_strain = true;
-  const Scope ramp(p, "ramp");
-  const double pressure =
-      ramp.get({"pressure", 100e6, 0, 1e11, "Pa", "bore pressure at the end of the ramp"});
-  const double time =
-      ramp.get({"time", 0.5 * s.end_time, 1e-12, 1e3, "s", "ramp duration; held after"});
-  s.bore_pressure = [pressure, time](double t, const Vector3&, const Vector3&) {
-    return pressure * std::min(t / time, 1.0);
-  };
-  return s;
-}
-
-Scene taylor_bar(const Parameters& p, double h, double end_time) {
-  Scene s = start(p, "taylor bar", h, end_time, 80e-6);
-  const Scope bar(p, "taylor bar");
-  const char* source = "Johnson & Cook 1983";
-  const double length = bar.get({"length", 25.4e-3, 1e-4, 10, "m", source});
-  const double diameter = bar.get({"diameter", 7.62e-3, 1e-4, 10, "m", source});
-  const double speed = bar.get({"impact velocity", 208, 0, 1e4, "m/s", source});
-  s.mesh = bar_mesh(0.5 * diameter, length, s.element_size);
-  s.settings.rigid_wall = true;
-  s.initial_velocity = Vector3(0, 0, -speed);
-  s.bore_pressure = [](double, const Vector3&, const Vector3&) { return 0.0; };
-  return s;
-}
-
-}  // namespace
-
-Scene build_scene(const Parameters& p, double element_size, double end_time) {
-  const std::string name = p.get_string("scene", "ring pressure");
-  if (name == "ring") {
-    throw InputError(
-        "scene 'ring' models the explosive charge, which the FE model does not; "
-        "run the ring under the analytic bore loading instead: "
-        "cases/ring_*_pressure.prm (scene 'ring pressure')");
+bool register_scene(const std::string& name, SceneBuilder build) {
+  if (!scene_builders().emplace(name, build).second) {
+    std::cerr << "ringfrag-fem: scene '" << name << "' registered twice\n";
+    std::abort();
   }
-  select_by_name("scene", name, {"ring pressure", "plane strain ring", "taylor bar"});
-  if (name == "plane strain ring") return plane_strain_ring(p, element_size, end_time);
-  if (name == "taylor bar") return taylor_bar(p, element_size, end_time);
-  return ring_pressure(p, element_size, end_time);
+  return true;
+}
+
+Scene build_scene(const Parameters& p) {
+  const std::string name = p.get_string("scene", "ring pressure");
+  std::vector<std::string> names;
+  for (const auto& [known, build] : scene_builders()) names.push_back(known);
+  select_by_name("scene", name, names);  // InputError listing the registered scenes
+  return scene_builders().at(name)(p);
 }
 
 }  // namespace ringfrag::fem

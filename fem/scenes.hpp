@@ -1,10 +1,8 @@
-// The FE scenes: the same case files as the SPH solver (`set scene = ...`), FE numerics in
-// `subsection fem`. Scenes:
-//   ring pressure       the ring under the analytic explosive bore pressure (issue 4 mode (a))
-//   plane strain ring   a one-element-thick ring slice, axial displacement held, under a bore
-//                       pressure ramped to `ramp/pressure` over `ramp/time` (Lame, plastic
-//                       collapse checks)
-//   taylor bar          the 4340 cylinder on a rigid wall (Johnson & Cook 1983)
+// The FE scenes: the same case files as the SPH solver (`set scene = ...`, default 'ring
+// pressure'), FE numerics in `subsection fem`. Each scene registers its builder from its own
+// file in fem/scenes/ (ring pressure, plane strain ring, taylor bar):
+//
+//   const bool registered = register_scene("my scene", build_my_scene);
 #pragma once
 
 #include <memory>
@@ -30,8 +28,17 @@ struct Scene {
   double snapshot_interval = 0;  ///< [s]
 };
 
-/// Builds the scene of a case; `element_size` > 0 overrides `fem/element size`, `end_time` > 0
-/// the case's `end time`. Throws InputError for an unknown scene or a bad parameter.
-Scene build_scene(const Parameters& parameters, double element_size, double end_time);
+/// Builds the scene of a case (element size `fem/element size`, end time `end time`). Throws
+/// InputError for an unknown scene or a bad parameter.
+Scene build_scene(const Parameters& parameters);
+
+using SceneBuilder = Scene (*)(const Parameters& parameters);
+/// Registers scene `name` (twice is a programming error: the program stops at start-up).
+/// Returns true, for a static initialiser.
+bool register_scene(const std::string& name, SceneBuilder build);
+
+/// A scene `name` with the case's element size, end time (default `default_end_time` [s]),
+/// history and snapshot intervals, FE numerics and steel: what every builder starts from.
+Scene start_scene(const Parameters& parameters, const std::string& name, double default_end_time);
 
 }  // namespace ringfrag::fem

@@ -104,12 +104,10 @@ double next_checkpoint_time(double interval, double time) {
   return next;
 }
 
-std::string checkpoint_summary_entries(const std::string& restarted_from,
-                                       const std::string& written) {
-  std::string entries;
-  if (!restarted_from.empty()) entries += ",\n  \"restarted_from\": \"" + restarted_from + "\"";
-  if (!written.empty()) entries += ",\n  \"checkpoint\": \"" + written + "\"";
-  return entries;
+void add_checkpoint_entries(JsonObject& summary, const std::string& restarted_from,
+                            const std::string& written) {
+  if (!restarted_from.empty()) summary.text("restarted_from", restarted_from);
+  if (!written.empty()) summary.text("checkpoint", written);
 }
 
 std::uint64_t parameter_hash(const std::map<std::string, std::string>& parameters) {

@@ -19,12 +19,15 @@
 #include <string>
 #include <vector>
 
+#include "run_support/json_object.hpp"
+
 namespace ringfrag {
 
 class Parameters;
 
 /// Raised with every change of what a checkpoint holds; older files are then refused.
-constexpr std::uint32_t kCheckpointFormat = 2;  ///< 2: SPH profile with particle-steps
+/// 2: SPH profile with particle-steps; 3: the drivers store their outputs one by one
+constexpr std::uint32_t kCheckpointFormat = 3;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {
@@ -51,10 +54,11 @@ double checkpoint_interval(const Parameters& parameters);
 /// interval 0. A checkpoint is due at the first step boundary at or past it.
 double next_checkpoint_time(double interval, double time);
 
-/// The summary.json entries of a run restarted from `restarted_from` and of one stopped by a
-/// signal after writing `written` (each left out when empty): ",\n  \"restarted_from\": ...".
-std::string checkpoint_summary_entries(const std::string& restarted_from,
-                                       const std::string& written);
+/// Adds the summary.json entries of a run restarted from `restarted_from` ("restarted_from")
+/// and of one stopped by a signal after writing `written` ("checkpoint"), each left out when
+/// empty.
+void add_checkpoint_entries(JsonObject& summary, const std::string& restarted_from,
+                            const std::string& written);
 
 /// FNV-1a 64 of "key=value\n" over the entries in order.
 std::uint64_t parameter_hash(const std::map<std::string, std::string>& parameters);

@@ -52,6 +52,9 @@ def run(out, quick):
 def compare(before, after):
     bad = 0
     for d in sorted(p for p in before.iterdir() if p.is_dir()):
+        if not (after / d.name).is_dir():
+            print(f"not in {after}: {d.name}")
+            continue
         for name in FILES:
             b, a = d / name, after / d.name / name
             if b.exists() and (not a.exists() or a.read_bytes() != b.read_bytes()):

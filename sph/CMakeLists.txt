@@ -31,7 +31,9 @@ if(NOT TARGET ringfrag::zoltan)
   message(STATUS "RingFrag: Zoltan ${RINGFRAG_ZOLTAN_LIBRARY}")
 endif()
 
-add_library(ringfrag_sph STATIC
+# Scenes register themselves from their own files (sph/scene_registry.hpp): `ringfrag_sph` links
+# the archive whole, as shared_materials/CMakeLists.txt explains. Link it, not the archive.
+add_library(ringfrag_sph_archive STATIC
   simulation.cpp
   pair_sums.cpp
   checkpoint.cpp
@@ -39,9 +41,11 @@ add_library(ringfrag_sph STATIC
   fragments.cpp
   diagnostics.cpp
   run.cpp
+  outputs.cpp
+  scene_outputs.cpp
+  scene_registry.cpp
   thread_wait.cpp
   scenes/common.cpp
-  scenes/dispatch.cpp
   scenes/one_dimensional.cpp
   scenes/cylinders.cpp
   scenes/solid_bodies.cpp
@@ -51,17 +55,20 @@ add_library(ringfrag_sph STATIC
   parallel/rcb_partition.cpp
   parallel/domain_decomposition.cpp
   parallel/distributed_fragments.cpp)
-target_link_libraries(ringfrag_sph PUBLIC ringfrag_materials ringfrag_run_support ringfrag_sph_output OpenMP::OpenMP_CXX
+target_link_libraries(ringfrag_sph_archive PUBLIC ringfrag_materials ringfrag_run_support ringfrag_sph_output OpenMP::OpenMP_CXX
                                           MPI::MPI_CXX PRIVATE ringfrag::zoltan)
 # sqrt need not set errno: without this the pair loops with a sqrt do not vectorise.
-target_compile_options(ringfrag_sph PRIVATE -fno-math-errno)
+target_compile_options(ringfrag_sph_archive PRIVATE -fno-math-errno)
 # The pair sums may reassociate their reductions (see the comment in pair_sums.cpp); only there.
 # No peeling or versioning for alignment: which neighbours a SIMD lane sums must depend only on
 # the particle's list, not on where the list starts in memory (that differs between MPI ranks).
 set_source_files_properties(pair_sums.cpp PROPERTIES COMPILE_OPTIONS
   "-fassociative-math;-fno-signed-zeros;-fno-trapping-math;-ffinite-math-only;--param=vect-max-peeling-for-alignment=0;--param=vect-max-version-for-alignment-checks=0")
-target_compile_definitions(ringfrag_sph PRIVATE RINGFRAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+target_compile_definitions(ringfrag_sph_archive PRIVATE RINGFRAG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 RINGFRAG_PYTHON="${RINGFRAG_PYTHON}")
+
+add_library(ringfrag_sph INTERFACE)
+target_link_libraries(ringfrag_sph INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ringfrag_sph_archive>")
 
 add_executable(ringfrag-sph ${PROJECT_SOURCE_DIR}/tools/ringfrag_sph.cpp)
 target_link_libraries(ringfrag-sph PRIVATE ringfrag_sph)

@@ -6,6 +6,7 @@
 
 #include "run_support/checkpoint_archive.hpp"
 #include "run_support/material_state_archive.hpp"
+#include "sph/output/snapshot_writer.hpp"
 #include "sph/parallel/domain_decomposition.hpp"
 #include "sph/parallel/rcb_partition.hpp"
 
@@ -134,24 +135,10 @@ void SnapshotWriter::transfer(Archive& a) {
   }
 }
 
-void transfer(Archive& a, DriverState& d) {
-  a.io(d.next_history);
-  a.io(d.next_snapshot);
-  a.io(d.first_failure);
-  a.io(d.max_energy_drift);
-  a.io(d.reference_energy);
-  a.io(d.wall_time);
-  a.io(d.first);
-  a.io(d.history);
-  a.io(d.bore_pressure);
-  a.io(d.fragment_count);
-}
-
 namespace {
 
 template <int dim>
-void transfer_run(Archive& a, Simulation<dim>& simulation, SnapshotWriter& snapshots,
-                  DriverState& driver) {
+void transfer_run(Archive& a, Simulation<dim>& simulation, const DriverTransfer& driver) {
   std::int32_t dimension = dim;
   a.io(dimension);
   if (dimension != dim) {
@@ -159,8 +146,7 @@ void transfer_run(Archive& a, Simulation<dim>& simulation, SnapshotWriter& snaps
                      std::to_string(dim) + "D");
   }
   simulation.transfer(a);
-  snapshots.transfer(a);
-  a.io(driver);
+  driver(a);
 }
 
 /// Runs `f` on every rank. On several ranks an exception on any of them is raised on all of
@@ -198,10 +184,10 @@ void on_every_rank(const Ranks& ranks, const std::function<void()>& f) {
 template <int dim>
 std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
                                          const CheckpointIdentity& identity,
-                                         Simulation<dim>& simulation, SnapshotWriter& snapshots,
-                                         DriverState& driver, const Ranks& ranks) {
+                                         Simulation<dim>& simulation, const DriverTransfer& driver,
+                                         const Ranks& ranks) {
   Archive a = Archive::saving();
-  transfer_run(a, simulation, snapshots, driver);
+  transfer_run(a, simulation, driver);
   if (!ranks.distributed()) {
     write_checkpoint(path, identity, {a.bytes()});
     return {a.bytes().size()};
@@ -226,23 +212,22 @@ std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
 
 template <int dim>
 void load_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
+                     Simulation<dim>& simulation, const DriverTransfer& driver,
                      const Ranks& ranks) {
   on_every_rank(ranks, [&]() {
     Archive a =
         Archive::loading(read_checkpoint(path, identity, static_cast<unsigned>(ranks.rank())));
-    transfer_run(a, simulation, snapshots, driver);
+    transfer_run(a, simulation, driver);
     a.expect_end("checkpoint '" + path.string() + "'");
   });
 }
 
-#define RINGFRAG_CHECKPOINT(dim)                                                                  \
-  template std::vector<std::size_t> save_checkpoint<dim>(                                         \
-      const std::filesystem::path&, const CheckpointIdentity&, Simulation<dim>&, SnapshotWriter&, \
-      DriverState&, const Ranks&);                                                                \
-  template void load_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&,     \
-                                     Simulation<dim>&, SnapshotWriter&, DriverState&,             \
-                                     const Ranks&);
+#define RINGFRAG_CHECKPOINT(dim)                                                              \
+  template std::vector<std::size_t> save_checkpoint<dim>(                                     \
+      const std::filesystem::path&, const CheckpointIdentity&, Simulation<dim>&,              \
+      const DriverTransfer&, const Ranks&);                                                   \
+  template void load_checkpoint<dim>(const std::filesystem::path&, const CheckpointIdentity&, \
+                                     Simulation<dim>&, const DriverTransfer&, const Ranks&);
 RINGFRAG_CHECKPOINT(1)
 RINGFRAG_CHECKPOINT(2)
 RINGFRAG_CHECKPOINT(3)

@@ -5,7 +5,8 @@
 // ghosts and their maps, the material history, time, step count, energy bookkeeping, the
 // viscosity's max mu per particle, the pending cell sort, the neighbour candidate lists with
 // their reference positions and cell order (the neighbour sums are order-dependent in
-// round-off), the snapshot series written so far, and the driver's state (DriverState).
+// round-off), and the driver's state with its outputs' (the snapshot series written so far,
+// the text of the CSV files, the energy bookkeeping).
 // The selected neighbour lists are not stored: every step selects them afresh from the
 // candidates before using them.
 //
@@ -18,26 +19,19 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
+#include "run_support/checkpoint_archive.hpp"
 #include "run_support/checkpoint_file.hpp"
-#include "sph/diagnostics.hpp"
-#include "sph/output/snapshot_writer.hpp"
 #include "sph/parallel/ranks.hpp"
 #include "sph/simulation.hpp"
 
 namespace ringfrag::sph {
 
-/// The driver's own state (sph/run.cpp) that shapes the rest of a run's outputs.
-struct DriverState {
-  double next_history = 0, next_snapshot = 0;         ///< [s]
-  double first_failure = -1;                          ///< first ring failure, -1 before [s]
-  double max_energy_drift = 0, reference_energy = 0;  ///< of the energy error [J]
-  double wall_time = 0;  ///< of the segments before the last restart [s]
-  HistoryRow first;      ///< the history row at t = 0
-  /// Text written so far to history.csv, bore_pressure.csv and fragment_count.csv.
-  std::string history, bore_pressure, fragment_count;
-};
+/// The driver's part of a checkpoint: its own state and its outputs' (sph/output.hpp), saved
+/// or restored through the archive in one fixed order.
+using DriverTransfer = std::function<void(Archive&)>;
 
 /// Writes the checkpoint atomically (the one it replaces is kept, checkpoint_file.hpp): every
 /// rank's section, gathered on rank 0, which writes the file. Returns the sections' sizes in
@@ -45,15 +39,14 @@ struct DriverState {
 template <int dim>
 std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
                                          const CheckpointIdentity& identity,
-                                         Simulation<dim>& simulation, SnapshotWriter& snapshots,
-                                         DriverState& driver, const Ranks& ranks);
+                                         Simulation<dim>& simulation, const DriverTransfer& driver,
+                                         const Ranks& ranks);
 
-/// Replaces the state of a freshly built and initialised simulation, the snapshot series and
-/// the driver's state by this rank's section of the checkpoint; InputError (on every rank) if
-/// it is of another case, version or rank count, or damaged.
+/// Replaces the state of a freshly built and initialised simulation and the driver's state by this
+/// rank's section of the checkpoint; InputError (on every rank) if it is of another case, version
+/// or rank count, or damaged.
 template <int dim>
 void load_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
-                     Simulation<dim>& simulation, SnapshotWriter& snapshots, DriverState& driver,
-                     const Ranks& ranks);
+                     Simulation<dim>& simulation, const DriverTransfer& driver, const Ranks& ranks);
 
 }  // namespace ringfrag::sph

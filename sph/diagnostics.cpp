@@ -35,19 +35,13 @@ double hoop_stress(const Vec<dim>& unit, const Tensor3& stress) {
 
 }  // namespace
 
-std::string history_header() {
-  return "time_s,ring_mean_radius_m,ring_mean_radial_velocity_mps,ring_hoop_stress_mid_pa,"
-         "ring_max_damage,failed_mass_fraction,kinetic_energy_j,internal_energy_j,"
-         "total_energy_j,max_pressure_pa,max_pressure_x_m";
-}
+std::string history_header() { return ring_history_header() + ",max_pressure_pa,max_pressure_x_m"; }
 
 std::string history_line(const HistoryRow& r) {
   std::ostringstream out;
   out.precision(9);
-  out << r.time << ',' << r.ring_mean_radius << ',' << r.ring_mean_radial_velocity << ','
-      << r.ring_hoop_stress_mid << ',' << r.ring_max_damage << ',' << r.failed_mass_fraction << ','
-      << r.kinetic_energy << ',' << r.internal_energy << ',' << r.total_energy << ','
-      << r.max_pressure << ',' << r.max_pressure_position;
+  write_ring_history(out, r.ring);
+  out << ',' << r.max_pressure << ',' << r.max_pressure_position;
   return out.str();
 }
 
@@ -55,7 +49,7 @@ template <int dim>
 HistoryRow measure(const Simulation<dim>& simulation) {
   const Particles<dim>& p = simulation.particles();
   HistoryRow row;
-  row.time = simulation.time();
+  row.ring.time = simulation.time();
   double ring_mass = 0, failed_mass = 0, radius_sum = 0, velocity_sum = 0;
   double r_min = INFINITY, r_max = 0;
   // The largest pressure and, among particles that share it (a symmetric lattice), the one of
@@ -77,7 +71,7 @@ HistoryRow measure(const Simulation<dim>& simulation) {
     ring_mass += p.mass[a];
     radius_sum += p.mass[a] * r;
     velocity_sum += p.mass[a] * p.velocity[a].dot(unit);
-    row.ring_max_damage = std::max(row.ring_max_damage, p.history[a].damage);
+    row.ring.max_damage = std::max(row.ring.max_damage, p.history[a].damage);
     if (p.history[a].failed) failed_mass += p.mass[a];
   }
   // Over the ranks of a distributed run (identities on one rank).
@@ -87,10 +81,10 @@ HistoryRow measure(const Simulation<dim>& simulation) {
                     e.kinetic, e.internal,  e.removed,  e.external_work};
   ranks.sum(sums, 8);
   ring_mass = sums[0], failed_mass = sums[1], radius_sum = sums[2], velocity_sum = sums[3];
-  double maxima[4] = {row.ring_max_damage, row.max_pressure, r_max, -r_min};
+  double maxima[4] = {row.ring.max_damage, row.max_pressure, r_max, -r_min};
   const double local_max_pressure = row.max_pressure;
   ranks.max(maxima, 4);
-  row.ring_max_damage = maxima[0], row.max_pressure = maxima[1], r_max = maxima[2];
+  row.ring.max_damage = maxima[0], row.max_pressure = maxima[1], r_max = maxima[2];
   r_min = -maxima[3];
   if (ranks.distributed()) {  // the position of the largest pressure: the smallest id's
     const bool has_max = local_max_pressure == row.max_pressure && row.max_pressure > 0;
@@ -101,28 +95,27 @@ HistoryRow measure(const Simulation<dim>& simulation) {
     row.max_pressure_position = std::isfinite(x) ? x : 0.0;
   }
   if (ring_mass > 0) {
-    row.ring_mean_radius = radius_sum / ring_mass;
-    row.ring_mean_radial_velocity = velocity_sum / ring_mass;
-    row.failed_mass_fraction = failed_mass / ring_mass;
-    // Mid-wall third: particles within 1/6 of the current mean wall thickness of the mean radius.
+    row.ring.mean_radius = radius_sum / ring_mass;
+    row.ring.mean_radial_velocity = velocity_sum / ring_mass;
+    row.ring.failed_mass_fraction = failed_mass / ring_mass;
     double hoop = 0, count = 0;
-    const double band = (r_max - r_min) / 6.0;
+    const MidWallBand band(row.ring.mean_radius, r_min, r_max);
     for (std::size_t a = 0; a < p.n_real; ++a) {
       if (!p.active[a] || p.role[a] != Role::ring) continue;
       Vec<dim> unit;
       const double r = radial<dim>(p.position[a], unit);
-      if (std::fabs(r - row.ring_mean_radius) > band) continue;
+      if (!band.contains(r)) continue;
       hoop += hoop_stress<dim>(unit, p.stress[a]);
       count += 1;
     }
     double band_sums[2] = {hoop, count};
     ranks.sum(band_sums, 2);
-    row.ring_hoop_stress_mid = band_sums[1] > 0 ? band_sums[0] / band_sums[1] : 0.0;
+    row.ring.hoop_stress_mid = band_sums[1] > 0 ? band_sums[0] / band_sums[1] : 0.0;
   }
   const EnergyBalance total{sums[4], sums[5], sums[6], sums[7]};
-  row.kinetic_energy = total.kinetic;
-  row.internal_energy = total.internal;
-  row.total_energy = total.total();
+  row.ring.kinetic_energy = total.kinetic;
+  row.ring.internal_energy = total.internal;
+  row.ring.total_energy = total.total();
   return row;
 }
 

@@ -8,19 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "run_support/ring_history.hpp"
 #include "sph/scene.hpp"
 
 namespace ringfrag::sph {
 
+/// One row of history.csv: the ring columns both solvers write (run_support/ring_history.hpp),
+/// then the SPH solver's own.
 struct HistoryRow {
-  double time = 0;
-  double ring_mean_radius = 0;           ///< mass-weighted [m]
-  double ring_mean_radial_velocity = 0;  ///< mass-weighted [m/s]
-  double ring_hoop_stress_mid = 0;       ///< mean sigma_theta_theta of the mid-wall third [Pa]
-  double ring_max_damage = 0;
-  double failed_mass_fraction = 0;  ///< failed ring mass / ring mass
-  double kinetic_energy = 0, internal_energy = 0, total_energy = 0;  ///< [J]
-  double max_pressure = 0;                                           ///< over all particles [Pa]
+  RingHistory ring;
+  double max_pressure = 0;           ///< over all particles [Pa]
   double max_pressure_position = 0;  ///< x of the particle with max pressure [m]
 };
 

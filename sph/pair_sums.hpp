@@ -36,13 +36,13 @@ struct PairInputs {
   const int* material;                   ///< material index
   const double* artificial_stress_flag;  ///< 1 where R != 0, else 0
   const double* stress_over_rho2;        ///< sigma / rho^2, 9 per particle (3x3 column-major)
-  const double* pressure_over_rho2;
-  const double* artificial_stress;  ///< R of Gray et al. 2001, 9 per particle [Pa m^6/kg^2]
-  KernelType kernel;                ///< for the artificial stress' W(r) / W(dx)
-  double particle_spacing;          ///< dx [m]      ///< p / rho^2 (the stress of a fluid is -p I)
-  const std::uint32_t* neighbour;   ///< neighbour list: entries [begin(a), end(a))
-  const double* distance2;          ///< |x_a - x_b|^2 per entry
-  const double* gradient_factor;    ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
+  const double* pressure_over_rho2;      ///< p / rho^2 (the stress of a fluid is -p I)
+  const double* artificial_stress;       ///< R of Gray et al. 2001, 9 per particle [Pa m^6/kg^2]
+  KernelType kernel;                     ///< for the artificial stress' W(r) / W(dx)
+  double particle_spacing;               ///< dx [m]
+  const std::uint32_t* neighbour;        ///< neighbour list: entries [begin(a), end(a))
+  const double* distance2;               ///< |x_a - x_b|^2 per entry
+  const double* gradient_factor;         ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
 };
 
 /// The rates loop of particle a: sums that give L, d rho/dt and de/dt.

@@ -17,11 +17,11 @@ namespace ringfrag::sph {
 
 struct RunOptions {
   std::string case_file;
-  std::string output_dir;         ///< empty: out/<case name>/sph
-  double dx = 0;                  ///< > 0 overrides the case's particle spacing [m]
-  double end_time = 0;            ///< > 0 overrides the case's end time [s]
-  int threads = 0;                ///< 0: OpenMP's default
-  std::vector<std::string> sets;  ///< NAME=VALUE overrides
+  std::string output_dir;  ///< empty: out/<case name>/sph
+  int threads = 0;         ///< 0: OpenMP's default
+  /// NAME=VALUE overrides of case entries, in order (--set; --dx X is dx=X, --end-time X is
+  /// end time=X): they pass the same declared ranges as the case file's entries.
+  std::vector<std::string> sets;
   bool plots = true;
   std::string restart_file;  ///< non-empty: continue from this checkpoint (docs/checkpoint.md)
 };

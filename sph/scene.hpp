@@ -1,16 +1,7 @@
 // Scenes: what a case file describes (geometry, materials, loading, numerics), built into
-// particles and a Simulation. One builder per scene, selected by `set scene = NAME`.
-//
-//   scene              dim  what
-//   ring               3    steel ring on its Composition B charge, point initiation (issue 3)
-//   sod                1    Sod shock tube, ideal gas
-//   plate impact       1    symmetric steel-on-steel impact, strength off
-//   detonation         1    detonation run in a Composition B column
-//   gurney             2    ring section on its charge, plane strain (an infinitely long cylinder)
-//   oscillating plate  2    Gray, Monaghan & Swift 2001 cantilever
-//   taylor bar         3    4340 cylinder against a rigid wall
-//   noh                2    Noh 1987 implosion, cylindrical (hard case, issue 5)
-//   rubber rings       2    Gray, Monaghan & Swift 2001 colliding rings (hard case)
+// particles and a Simulation. Each scene's builder registers itself in its own file under the
+// name the case file selects with `set scene = NAME` (sph/scene_registry.hpp); the helpers
+// below are shared by the builders.
 #pragma once
 
 #include <memory>
@@ -23,12 +14,6 @@
 
 namespace ringfrag::sph {
 
-/// Geometry the ring diagnostics need (radial direction in the x-y plane, axis z).
-struct RingGeometry {
-  bool present = false;
-  double inner_radius = 0, outer_radius = 0;  ///< [m]
-};
-
 template <int dim>
 struct Scene {
   std::string name;
@@ -38,14 +23,10 @@ struct Scene {
   Boundaries<dim> boundaries;
   SimulationSettings settings;
   double end_time = 0;  ///< [s]
-  RingGeometry ring;
 };
 
-/// The dimension of scene `name` (InputError for an unknown scene, listing the known ones).
-int scene_dimension(const std::string& name);
-const std::vector<std::string>& scene_names();
-
-/// Builds the scene of the case file; `dx` > 0 overrides the case's particle spacing.
+/// Builds the scene the case file names (`scene`), which must be a `dim`-dimensional one; its
+/// particle spacing is the case's `dx` (the command line's --dx sets that entry).
 template <int dim>
 Scene<dim> build_scene(const Parameters& parameters);
 

@@ -56,3 +56,10 @@ endif()
 add_subdirectory(studies)
 add_subdirectory(speed_vs_error)
 add_subdirectory(hard_cases)
+
+# The style rule of the README: no C++ function over 100 lines in the code's own folders.
+add_test(NAME style.function_lengths
+         COMMAND ${RINGFRAG_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/function-lengths.py --limit 100
+                 ${PROJECT_SOURCE_DIR}/sph ${PROJECT_SOURCE_DIR}/fem
+                 ${PROJECT_SOURCE_DIR}/shared_materials ${PROJECT_SOURCE_DIR}/run_support
+                 ${PROJECT_SOURCE_DIR}/tools)

@@ -28,9 +28,15 @@ bool parse(int argc, char** argv, ringfrag::fem::RunOptions& o) {
   using ringfrag::positive_number;
   ringfrag::CommandLine line;
   line.option("-o", [&](const std::string& v) { o.output_dir = v; });
-  line.option("--h", [&](const std::string& v) { o.element_size = positive_number("--h", v); });
-  line.option("--end-time",
-              [&](const std::string& v) { o.end_time = positive_number("--end-time", v); });
+  // --h and --end-time set their case entries, as --set does.
+  line.option("--h", [&](const std::string& v) {
+    positive_number("--h", v);
+    o.sets.push_back("fem/element size=" + v);
+  });
+  line.option("--end-time", [&](const std::string& v) {
+    positive_number("--end-time", v);
+    o.sets.push_back("end time=" + v);
+  });
   line.option("--set", [&](const std::string& v) { o.sets.push_back(v); });
   line.option("--restart", [&](const std::string& v) { o.restart_file = v; });
   return line.parse(argc, argv, kUsage, o.case_file);

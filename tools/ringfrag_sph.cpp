@@ -32,9 +32,15 @@ bool parse(int argc, char** argv, ringfrag::sph::RunOptions& o) {
   using ringfrag::positive_number;
   ringfrag::CommandLine line;
   line.option("-o", [&](const std::string& v) { o.output_dir = v; });
-  line.option("--dx", [&](const std::string& v) { o.dx = positive_number("--dx", v); });
-  line.option("--end-time",
-              [&](const std::string& v) { o.end_time = positive_number("--end-time", v); });
+  // --dx and --end-time set their case entries, as --set does.
+  line.option("--dx", [&](const std::string& v) {
+    positive_number("--dx", v);
+    o.sets.push_back("dx=" + v);
+  });
+  line.option("--end-time", [&](const std::string& v) {
+    positive_number("--end-time", v);
+    o.sets.push_back("end time=" + v);
+  });
   line.option("--threads", [&](const std::string& v) {
     o.threads = static_cast<int>(positive_number("--threads", v));
   });

@@ -7,18 +7,6 @@
 
 namespace ringfrag::sph {
 
-const std::vector<std::string>& scene_names() {
-  static const std::vector<std::string> names = {
-      "ring",       "sod",           "plate impact", "detonation",  "gurney", "oscillating plate",
-      "taylor bar", "ring pressure", "noh",          "rubber rings"};
-  return names;
-}
-
-int scene_dimension(const std::string& name) {
-  static const int dims[] = {3, 1, 1, 1, 2, 2, 3, 3, 2, 2};
-  return dims[select_by_name("scene", name, scene_names())];
-}
-
 MaterialEntry read_material(const Parameters& parameters, const std::string& name) {
   MaterialEntry entry;
   const Scope scope(parameters, name);

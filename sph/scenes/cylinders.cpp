@@ -1,14 +1,18 @@
+// Builders of the ring scenes: the 3D ring on its charge (with the bore pressure it records), the
+// ring alone loaded on its bore by the analytic JWL-isentrope pressure (BorePressure, the
+// solver-comparison scene, loading mode (a)), and the 2D plane-strain section (the Gurney check,
+// an infinitely long cylinder).
 // Ring and charge on one cubic (square) lattice of spacing dx, as in the study (Section 2.7):
 // lattice points at (i + 1/2) dx in x and y (symmetric about the axis) and (k + 1/2) dx in z
 // (the ring's lower face at z = 0). Steel where ri <= r < ro and 0 <= z < h; Composition B where
 // r < ri and -x1 <= z < h + x2 (REFERENCE.md section 1).
-#include "sph/scenes/cylinders.hpp"
-
 #include <cmath>
 #include <memory>
 
-#include "shared_materials/bore_pressure.hpp"
 #include "run_support/ring_dimensions.hpp"
+#include "shared_materials/bore_pressure.hpp"
+#include "sph/scene_outputs.hpp"
+#include "sph/scene_registry.hpp"
 
 namespace ringfrag::sph {
 namespace {
@@ -62,7 +66,6 @@ Scene<3> build_ring(const Parameters& parameters) {
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
   add_material(s, p, "explosive");
-  s.ring = {true, d.inner_radius, d.outer_radius};
 
   const int n_xy = static_cast<int>(std::ceil(d.outer_radius / dx));
   const int k_lo = static_cast<int>(std::floor(-d.charge_extension_left / dx));
@@ -103,7 +106,6 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   Scene<3> s = start_scene<3>("ring pressure", p, 1.5e-3, 30e-6);
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
-  s.ring = {true, d.inner_radius, d.outer_radius};
   const int n_xy = static_cast<int>(std::ceil(d.outer_radius / dx));
   const int n_z = static_cast<int>(std::ceil(d.height / dx));
   std::uint64_t id = 0;
@@ -170,7 +172,6 @@ Scene<2> build_gurney(const Parameters& parameters) {
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
   add_material(s, p, "explosive");
-  s.ring = {true, d.inner_radius, d.outer_radius};
   const int n = static_cast<int>(std::ceil(d.outer_radius / dx));
   std::uint64_t id = 0;
   for (int j = -n; j < n; ++j) {
@@ -188,5 +189,11 @@ Scene<2> build_gurney(const Parameters& parameters) {
   s.boundaries.domain_upper = Vec<2>(radius, radius);
   return s;
 }
+
+namespace {
+const bool registered_0 = register_scene<3>("ring", {build_ring, add_bore_pressure_output, true});
+const bool registered_1 = register_scene<3>("ring pressure", {build_ring_pressure, nullptr, true});
+const bool registered_2 = register_scene<2>("gurney", {build_gurney, nullptr, true});
+}  // namespace
 
 }  // namespace ringfrag::sph

@@ -14,7 +14,8 @@
 // first compression heats the gas too much and leaves its density below 16.
 #include <cmath>
 
-#include "sph/scenes/hard_cases.hpp"
+#include "sph/scene_outputs.hpp"
+#include "sph/scene_registry.hpp"
 
 namespace ringfrag::sph {
 
@@ -61,5 +62,9 @@ Scene<2> build_noh(const Parameters& parameters) {
   }
   return s;
 }
+
+namespace {
+const bool registered_0 = register_scene<2>("noh", {build_noh});
+}  // namespace
 
 }  // namespace ringfrag::sph

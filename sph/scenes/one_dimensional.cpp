@@ -1,8 +1,9 @@
 // 1D verification scenes: Sod shock tube, symmetric plate impact, detonation run.
-#include "sph/scenes/one_dimensional.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "sph/scene_outputs.hpp"
+#include "sph/scene_registry.hpp"
 
 namespace ringfrag::sph {
 namespace {
@@ -96,5 +97,12 @@ Scene<1> build_detonation(const Parameters& p) {
   }
   return s;
 }
+
+namespace {
+const bool registered_0 = register_scene<1>("sod", {build_sod, add_profile_output});
+const bool registered_1 =
+    register_scene<1>("plate impact", {build_plate_impact, add_profile_output});
+const bool registered_2 = register_scene<1>("detonation", {build_detonation, add_profile_output});
+}  // namespace
 
 }  // namespace ringfrag::sph

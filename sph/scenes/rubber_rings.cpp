@@ -15,7 +15,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "sph/scenes/hard_cases.hpp"
+#include "sph/scene_outputs.hpp"
+#include "sph/scene_registry.hpp"
 
 namespace ringfrag::sph {
 
@@ -79,5 +80,9 @@ Scene<2> build_rubber_rings(const Parameters& parameters) {
   }
   return s;
 }
+
+namespace {
+const bool registered_0 = register_scene<2>("rubber rings", {build_rubber_rings});
+}  // namespace
 
 }  // namespace ringfrag::sph

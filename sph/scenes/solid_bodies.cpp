@@ -13,11 +13,12 @@
 // cylinder, 25.4 mm long, 7.62 mm in diameter, along z, its lower face on the rigid frictionless
 // wall z = 0, moving at 208 m/s towards it. Its final length and mushroom diameter test the
 // strength model at large strain and rate in the solver.
-#include "sph/scenes/solid_bodies.hpp"
-
 #include <cmath>
 #include <iostream>
 #include <sstream>
+
+#include "sph/scene_outputs.hpp"
+#include "sph/scene_registry.hpp"
 
 namespace ringfrag::sph {
 namespace {
@@ -157,5 +158,11 @@ Scene<3> build_taylor_bar(const Parameters& parameters) {
   s.boundaries.walls = {{2, 0.0, +1}};  // rigid frictionless anvil, the bar above it
   return s;
 }
+
+namespace {
+const bool registered_0 = register_scene<2>("oscillating plate", {build_oscillating_plate});
+const bool registered_1 =
+    register_scene<3>("taylor bar", {build_taylor_bar, add_bar_dimensions_output});
+}  // namespace
 
 }  // namespace ringfrag::sph

@@ -1,0 +1,175 @@
+#include "fem/outputs.hpp"
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "run_support/atomic_file.hpp"
+
+namespace ringfrag::fem {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string history_line(const RingMeasures& m) {
+  std::ostringstream o;
+  o.precision(9);
+  write_ring_history(o, m.ring);
+  o << ',' << m.external_work << ',' << m.damping_work << ',' << m.bore_pressure << ','
+    << m.bore_force << ',' << m.outer_radius << ',' << m.length << ',' << m.max_radius;
+  return o.str();
+}
+
+/// Energy balance error (fem/outputs.hpp).
+struct EnergyCheck {
+  double initial = 0, scale = 0, worst = 0;
+  void start(const RingMeasures& m) {
+    initial = m.ring.kinetic_energy + m.ring.internal_energy;
+    scale = std::fabs(initial);
+  }
+  void add(const RingMeasures& m) {
+    const double e = m.ring.kinetic_energy + m.ring.internal_energy;
+    scale = std::max({scale, std::fabs(m.external_work), m.ring.kinetic_energy});
+    worst = std::max(worst, std::fabs(e + m.damping_work - initial - m.external_work));
+  }
+  double relative() const { return scale > 0 ? worst / scale : 0.0; }
+};
+
+/// history.csv (written by rank 0 at the end), the energy check and the last measures.
+class HistoryOutput : public Output {
+ public:
+  HistoryOutput(fs::path directory, bool root)
+      : file_(std::move(directory) / "history.csv"), root_(root) {}
+
+  void start(const ExplicitModel& model) override {
+    text_ << ring_history_header()
+          << ",external_work_j,damping_work_j,bore_pressure_pa,bore_force_n,ring_outer_radius_m,"
+             "length_m,max_radius_m\n";
+    last_ = model.measure();
+    energy_.start(last_);
+    text_ << history_line(last_) << '\n';
+  }
+  void at_history_time(const ExplicitModel& model) override {
+    last_ = model.measure();
+    if (!std::isfinite(last_.ring.mean_radial_velocity) ||
+        !std::isfinite(last_.ring.kinetic_energy)) {
+      std::ostringstream time;
+      time.precision(10);
+      time << model.time();
+      throw std::runtime_error("fem: non-finite velocity at step " + std::to_string(model.steps()) +
+                               ", t = " + time.str() + " s");
+    }
+    energy_.add(last_);
+    text_ << history_line(last_) << '\n';
+  }
+  void finish(const ExplicitModel&, const NoSnapshotData&, RunStatus,
+              JsonObject& summary) override {
+    if (root_) {
+      AtomicFile h(file_);
+      h.stream() << text_.str();
+      h.commit();
+    }
+    summary.number("energy_error_rel", energy_.relative());
+    summary.number("eroded_mass_fraction", last_.ring.failed_mass_fraction);
+    summary.number("final_length_m", last_.length);
+    summary.number("max_diameter_m", 2 * last_.max_radius);
+    summary.number("final_mean_radial_velocity_mps", last_.ring.mean_radial_velocity);
+  }
+  void transfer(Archive& a) override {
+    std::string text = text_.str();
+    a.io(text);
+    if (a.is_loading()) {
+      text_.str("");
+      text_ << text;
+    }
+    a.io(energy_);
+    a.io(last_);
+  }
+
+ private:
+  fs::path file_;
+  bool root_;
+  std::ostringstream text_;  ///< history.csv so far
+  EnergyCheck energy_;
+  RingMeasures last_;  ///< of the last history time
+};
+
+/// The mesh snapshots and the ParaView series file that lists them.
+class MeshOutput : public Output {
+ public:
+  MeshOutput(fs::path dir, bool root, MPI_Comm comm)
+      : dir_(std::move(dir)), root_(root), comm_(comm) {
+    if (root_) fs::create_directories(dir_);
+  }
+  void at_snapshot(const ExplicitModel& model, const NoSnapshotData&) override { write(model); }
+  void finish(const ExplicitModel& model, const NoSnapshotData&, RunStatus status,
+              JsonObject&) override {
+    if (status == RunStatus::numerical_failure) write(model);  // a look at what went wrong
+  }
+  void transfer(Archive& a) override {
+    a.io(index_);
+    a.io(entries_);
+  }
+
+ private:
+  void write(const ExplicitModel& model) {
+    MPI_Barrier(comm_);  // the directory exists before any rank writes into it
+    const std::string name = model.write_mesh(dir_.string(), index_++);
+    entries_.emplace_back(model.time(), name);
+    if (!root_) return;
+    std::ofstream pvd(dir_ / "mesh.pvd.tmp");
+    dealii::DataOutBase::write_pvd_record(pvd, entries_);
+    pvd.close();
+    fs::rename(dir_ / "mesh.pvd.tmp", dir_ / "mesh.pvd");
+  }
+
+  fs::path dir_;
+  bool root_;
+  MPI_Comm comm_;
+  unsigned index_ = 0;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+/// points.csv: every quadrature point at the end, gathered on rank 0.
+class PointsOutput : public Output {
+ public:
+  PointsOutput(fs::path file, MPI_Comm comm) : file_(std::move(file)), comm_(comm) {}
+
+  void finish(const ExplicitModel& model, const NoSnapshotData&, RunStatus, JsonObject&) override {
+    std::ostringstream rows;
+    rows.precision(9);
+    for (const PointSample& s : model.point_samples()) {
+      rows << s.position[0] << ',' << s.position[1] << ',' << s.position[2] << ',' << s.hoop_stress
+           << ',' << s.radial_stress << ',' << s.axial_stress << ',' << s.plastic_strain << ','
+           << s.damage << '\n';
+    }
+    const std::vector<std::string> all = dealii::Utilities::MPI::gather(comm_, rows.str(), 0);
+    if (dealii::Utilities::MPI::this_mpi_process(comm_) != 0) return;
+    AtomicFile f(file_);
+    f.stream() << "x_m,y_m,z_m,hoop_stress_pa,radial_stress_pa,axial_stress_pa,plastic_strain,"
+                  "damage\n";
+    for (const std::string& part : all) f.stream() << part;
+    f.commit();
+  }
+
+ private:
+  fs::path file_;
+  MPI_Comm comm_;
+};
+
+}  // namespace
+
+OutputList fem_outputs(const fs::path& directory, bool write_points, MPI_Comm comm) {
+  const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  OutputList list;
+  list.push_back(std::make_unique<HistoryOutput>(directory, root));
+  list.push_back(std::make_unique<MeshOutput>(directory / "mesh", root, comm));
+  if (write_points) list.push_back(std::make_unique<PointsOutput>(directory / "points.csv", comm));
+  return list;
+}
+
+}  // namespace ringfrag::fem

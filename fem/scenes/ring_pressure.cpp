@@ -1,0 +1,41 @@
+// The ring alone under the analytic explosive bore pressure (loading mode (a)) or a recorded
+// table (`bore/loading = table`); and the refusal of the SPH-only scene 'ring', which models the
+// explosive charge.
+#include <cmath>
+
+#include "fem/scenes.hpp"
+#include "run_support/ring_dimensions.hpp"
+#include "shared_materials/bore_pressure.hpp"
+
+namespace ringfrag::fem {
+namespace {
+
+Scene ring_pressure(const Parameters& p) {
+  Scene s = start_scene(p, "ring pressure", 30e-6);
+  const RingDimensions d = read_ring_dimensions(p);
+  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, d.height, s.element_size);
+  // The ring stands on z = 0 and the initiation point lies `charge extension left` below it,
+  // as in the SPH scene. V = (r / r_face0)^2 for each bore face: the ratio of its current to
+  // its initial radius, so the faceted bore starts at V = 1 exactly.
+  const std::shared_ptr<const BoreLoading> bore =
+      make_bore_pressure(Scope(p, "bore"), d.inner_radius, -d.charge_extension_left);
+  const double r0 = d.inner_radius;
+  s.bore_pressure = [bore, r0](double t, const Vector3& x, const Vector3& x0) {
+    const double ratio = std::hypot(x[0], x[1]) / std::hypot(x0[0], x0[1]);
+    return bore->pressure(t, x[2], r0 * ratio);
+  };
+  return s;
+}
+
+Scene refuse_ring(const Parameters&) {
+  throw InputError(
+      "scene 'ring' models the explosive charge, which the FE model does not; "
+      "run the ring under the analytic bore loading instead: "
+      "cases/ring_*_pressure.prm (scene 'ring pressure')");
+}
+
+const bool registered_0 = register_scene("ring pressure", ring_pressure);
+const bool registered_1 = register_scene("ring", refuse_ring);
+
+}  // namespace
+}  // namespace ringfrag::fem

@@ -1,0 +1,219 @@
+#include "sph/outputs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/diagnostics.hpp"
+#include "sph/output/snapshot_writer.hpp"
+#include "sph/parallel/distributed_fragments.hpp"
+#include "sph/parallel/rank_zero_file.hpp"
+
+namespace ringfrag::sph {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// history.csv and the energy error it shows.
+template <int dim>
+class HistoryOutput : public Output<dim> {
+ public:
+  explicit HistoryOutput(const OutputContext<dim>& c)
+      : file_(c.ranks, c.directory / "history.csv") {}
+
+  void start(const Simulation<dim>& sim) override {
+    first_ = measure(sim);
+    file_.stream() << history_header() << '\n' << history_line(first_) << '\n';
+    reference_energy_ = std::max(std::fabs(first_.ring.total_energy), first_.ring.kinetic_energy);
+  }
+  void at_history_time(const Simulation<dim>& sim) override {
+    const HistoryRow row = measure(sim);
+    file_.stream() << history_line(row) << '\n';
+    track_energy(row);
+  }
+  void finish(const Simulation<dim>& sim, const FragmentList<dim>&, RunStatus status,
+              JsonObject& summary) override {
+    const HistoryRow last = measure(sim);
+    if (status != RunStatus::numerical_failure && last.ring.time > first_.ring.time) {
+      track_energy(last);
+    }
+    file_.commit();
+    summary.number("energy_error_rel",
+                   reference_energy_ > 0 ? max_energy_drift_ / reference_energy_ : 0);
+    summary.number("final_max_pressure_pa", last.max_pressure);
+  }
+  void transfer(Archive& a) override {
+    a.io(first_);
+    a.io(max_energy_drift_);
+    a.io(reference_energy_);
+    std::string text = file_.contents();
+    a.io(text);
+    if (a.is_loading()) file_.stream() << text;
+  }
+
+ private:
+  void track_energy(const HistoryRow& row) {
+    reference_energy_ = std::max(reference_energy_, row.ring.kinetic_energy);
+    max_energy_drift_ =
+        std::max(max_energy_drift_, std::fabs(row.ring.total_energy - first_.ring.total_energy));
+  }
+
+  RankZeroFile file_;
+  HistoryRow first_;                                    ///< the row at t = 0
+  double max_energy_drift_ = 0, reference_energy_ = 0;  ///< [J]
+};
+
+/// The first time a ring particle failed (over all ranks).
+template <int dim>
+class FirstFailureOutput : public Output<dim> {
+ public:
+  explicit FirstFailureOutput(const OutputContext<dim>& c) : ranks_(c.ranks) {}
+
+  void after_step(const Simulation<dim>& sim) override {
+    if (first_failure_ >= 0) return;  // this rank's; the run's is the earliest over the ranks
+    const Particles<dim>& p = sim.particles();
+    for (std::size_t a = 0; a < p.n_real; ++a) {
+      if (p.role[a] == Role::ring && p.history[a].failed) {
+        first_failure_ = sim.time();
+        return;
+      }
+    }
+  }
+  void finish(const Simulation<dim>&, const FragmentList<dim>&, RunStatus,
+              JsonObject& summary) override {
+    double first = first_failure_;
+    if (ranks_.distributed()) {  // a failed particle stays failed (and may have migrated since)
+      first = ranks_.min(first < 0 ? INFINITY : first);
+      if (!std::isfinite(first)) first = -1;
+    }
+    if (first < 0) {
+      summary.null("first_failure_time_s");
+    } else {
+      summary.number("first_failure_time_s", first);
+    }
+  }
+  void transfer(Archive& a) override { a.io(first_failure_); }
+
+ private:
+  const Ranks& ranks_;
+  double first_failure_ = -1;  ///< [s]; -1 before the first failure
+};
+
+/// fragment_count.csv at every snapshot, fragments.csv at the end.
+template <int dim>
+class FragmentOutput : public Output<dim> {
+ public:
+  explicit FragmentOutput(const OutputContext<dim>& c)
+      : ranks_(c.ranks),
+        directory_(c.directory),
+        count_(c.ranks, c.directory / "fragment_count.csv") {}
+
+  void start(const Simulation<dim>&) override {
+    count_.stream() << "time_s,n_fragments,largest_fragment_kg,dust_mass_kg\n";
+  }
+  void at_snapshot(const Simulation<dim>& sim, const FragmentList<dim>& f) override {
+    count_.stream() << sim.time() << ',' << f.fragments.size() << ',' << largest(f) << ','
+                    << f.dust_mass << '\n';
+  }
+  void finish(const Simulation<dim>&, const FragmentList<dim>& f, RunStatus,
+              JsonObject& summary) override {
+    count_.commit();
+    if (ranks_.root()) write_fragments(f);
+    summary.integer("n_fragments", static_cast<std::int64_t>(f.fragments.size()));
+    summary.number("largest_fragment_kg", largest(f));
+    summary.number("ring_mass_kg", f.ring_mass);
+    summary.number("dust_mass_kg", f.dust_mass);
+  }
+  void transfer(Archive& a) override {
+    std::string text = count_.contents();
+    a.io(text);
+    if (a.is_loading()) count_.stream() << text;
+  }
+
+ private:
+  static double largest(const FragmentList<dim>& f) {
+    return f.fragments.empty() ? 0.0 : f.fragments[0].mass;
+  }
+  void write_fragments(const FragmentList<dim>& list) const {
+    AtomicFile f(directory_ / "fragments.csv");
+    f.stream() << "fragment_id,mass_kg,n_particles,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
+    for (std::size_t i = 0; i < list.fragments.size(); ++i) {
+      const Fragment<dim>& g = list.fragments[i];
+      Vector3 x = Vector3::Zero(), v = Vector3::Zero();
+      x.head<dim>() = g.centre;
+      v.head<dim>() = g.velocity;
+      f.stream() << i << ',' << g.mass << ',' << g.particles << ',' << x[0] << ',' << x[1] << ','
+                 << x[2] << ',' << v[0] << ',' << v[1] << ',' << v[2] << '\n';
+    }
+    f.commit();
+  }
+
+  const Ranks& ranks_;
+  fs::path directory_;
+  RankZeroFile count_;
+};
+
+/// Every particle at every snapshot time (positions padded to 3D), with its fragment.
+template <int dim>
+class SnapshotOutput : public Output<dim> {
+ public:
+  explicit SnapshotOutput(const OutputContext<dim>& c)
+      : writer_((c.directory / "snapshots").string(), "snapshot", c.ranks.distributed()) {}
+
+  void at_snapshot(const Simulation<dim>& sim, const FragmentList<dim>& f) override;
+  void transfer(Archive& a) override { writer_.transfer(a); }
+
+ private:
+  SnapshotWriter writer_;
+};
+
+template <int dim>
+void SnapshotOutput<dim>::at_snapshot(const Simulation<dim>& sim, const FragmentList<dim>& f) {
+  const Particles<dim>& p = sim.particles();
+  const std::size_t n = p.n_real;
+  std::vector<double> x(3 * n, 0.0), v(3 * n, 0.0), stress(9 * n), eps(n), damage(n), temp(n);
+  std::vector<int> material(n), fragment(n, -1), active(n), id(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int d = 0; d < dim; ++d) {
+      x[3 * a + d] = p.position[a][d];
+      v[3 * a + d] = p.velocity[a][d];
+    }
+    for (int k = 0; k < 9; ++k) stress[9 * a + k] = p.stress[a](k / 3, k % 3);
+    eps[a] = p.history[a].plastic_strain;
+    damage[a] = p.history[a].damage;
+    temp[a] = p.history[a].temperature;
+    material[a] = p.material[a];
+    id[a] = static_cast<int>(p.id[a]);
+    active[a] = p.active[a];
+    if (a < f.fragment_of.size()) fragment[a] = f.fragment_of[a];
+  }
+  writer_.write(sim.time(), sim.steps(), n, x.data(),
+                {{"velocity", 3, v.data()},
+                 {"density", 1, p.density.data()},
+                 {"pressure", 1, p.pressure.data()},
+                 {"stress", 9, stress.data()},
+                 {"plastic_strain", 1, eps.data()},
+                 {"damage", 1, damage.data()},
+                 {"temperature", 1, temp.data()}},
+                {{"material", material.data()},
+                 {"fragment_id", fragment.data()},
+                 {"active", active.data()},
+                 {"id", id.data()}});
+}
+
+}  // namespace
+
+template <int dim>
+OutputList<dim> common_outputs(const OutputContext<dim>& context) {
+  OutputList<dim> list;
+  list.push_back(std::make_unique<HistoryOutput<dim>>(context));
+  list.push_back(std::make_unique<FirstFailureOutput<dim>>(context));
+  list.push_back(std::make_unique<FragmentOutput<dim>>(context));
+  list.push_back(std::make_unique<SnapshotOutput<dim>>(context));
+  return list;
+}
+
+template OutputList<1> common_outputs<1>(const OutputContext<1>&);
+template OutputList<2> common_outputs<2>(const OutputContext<2>&);
+template OutputList<3> common_outputs<3>(const OutputContext<3>&);
+
+}  // namespace ringfrag::sph
