@@ -1,7 +1,8 @@
-// Material-point stress updates per second for every hardening x damage combination (one
-// thread). Each iteration is one call of the seam, Material::update, on a point in plastic
-// flow at an equivalent strain rate of 1e4 1/s (the ring's expansion regime), with the
-// deformation rotating slowly so the objective update does real work.
+// Material-point stress updates per second for every registered hardening x damage combination
+// (one thread; laws that never yield, such as "elastic", are left out). Each iteration is one call
+// of the seam, Material::update, on a point in plastic flow at an equivalent strain rate of 1e4 1/s
+// (the ring's expansion regime), with the deformation rotating slowly so the objective update does
+// real work.
 //
 //   build/bin/ringfrag-material-update --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
@@ -43,11 +44,19 @@ void stress_updates(benchmark::State& bench, const std::string& hardening,
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
 
+/// True if the law yields at all (not "elastic"): only those reach plastic flow.
+bool yields(const std::string& hardening) {
+  const Parameters none;
+  return std::isfinite(make_hardening(hardening, Scope(none, "h"))->yield_stress(0, 1e4, 293));
+}
+
+/// Every registered hardening law that yields x every damage model x both return mappings.
 void register_all() {
-  for (const char* h : {"JC fit", "CS fit", "RK"}) {
-    for (const char* d : {"none", "JCf", "LEf", "DRf"}) {
+  for (const std::string& h : hardening_names()) {
+    if (!yields(h)) continue;
+    for (const std::string& d : damage_names()) {
       for (const char* m : {"Newton", "one-step"}) {
-        std::string name = std::string(h) + "/" + d + "/" + m;
+        std::string name = h + "/" + d + "/" + m;
         std::replace(name.begin(), name.end(), ' ', '_');
         benchmark::RegisterBenchmark(name.c_str(),
                                      [=](benchmark::State& s) { stress_updates(s, h, d, m); });

@@ -10,15 +10,16 @@ namespace ringfrag {
 inline void transfer(Archive& a, MaterialState& s) {
   // A new history variable must be added here (and the checkpoint format version raised,
   // run_support/checkpoint_file.hpp), or a restart would silently reset it.
-  static_assert(sizeof(MaterialState) == sizeof(Tensor3) + 8 * sizeof(double) + 8,
-                "MaterialState changed: update transfer(Archive&, MaterialState&)");
+  static_assert(
+      sizeof(MaterialState) == sizeof(Tensor3) + 7 * sizeof(double) + sizeof(DamageVariables) + 8,
+      "MaterialState changed: update transfer(Archive&, MaterialState&)");
   a.io(s.deviatoric_stress);
   a.io(s.plastic_strain);
   a.io(s.plastic_strain_rate);
   a.io(s.temperature);
   a.io(s.damage);
   a.io(s.plastic_work);
-  a.io(s.damage_onset_work);
+  a.io(s.damage_variables);  // whatever the damage model keeps there
   a.io(s.lighting_time);
   a.io(s.burn_fraction);
   a.io(s.failed);

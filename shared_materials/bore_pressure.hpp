@@ -26,7 +26,7 @@
 
 #include <memory>
 
-#include "shared_materials/eos.hpp"
+#include "shared_materials/eos_jwl.hpp"
 
 namespace ringfrag {
 

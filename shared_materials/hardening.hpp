@@ -1,17 +1,20 @@
 // Hardening rules: the flow stress sigma_y(eps_p, rate, T) of the undamaged material.
 //
-//   "JC paper", "JC fit"  Johnson-Cook, Eq. 2-4 (Table 1)
-//   "CS fit"              Johnson-Cook with the Cowper-Symonds rate term, Eq. 6-7 (Table 1)
-//   "RK"                  Rusinek-Klepaczko, Eq. 8-14 (Table 2), "log" read as log10 (errata 4)
-//   "elastic"             no yield (verification scenes)
+// Each law lives in its own file and registers itself in hardening_registry() under the names of
+// its parameter sets, with their constants: hardening_johnson_cook.cpp ("JC paper", "JC fit",
+// "CS fit"), hardening_rusinek_klepaczko.cpp ("RK"), hardening_elastic.cpp ("elastic", no yield).
+// `ringfrag-material --list-parameters` lists the registered names and, for the chosen law,
+// every constant with its default, unit and source.
 // Damage softening C_D (Eq. 25-27) is applied by the caller, not here.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "shared_materials/parameters.hpp"
+#include "shared_materials/registry.hpp"
 
 namespace ringfrag {
 
@@ -29,14 +32,24 @@ class HardeningLaw {
   virtual std::vector<double> constants() const = 0;
 };
 
-/// Names accepted by make_hardening.
-const std::vector<std::string>& hardening_names();
+/// Builds a law from its constants, read from the case file in the order of the registered
+/// parameter declarations.
+using HardeningFactory =
+    std::function<std::unique_ptr<HardeningLaw>(const std::vector<double>& constants)>;
+/// The hardening laws by parameter-set name.
+Registry<HardeningFactory>& hardening_registry();
+
+/// Names accepted by make_hardening (the registered ones).
+std::vector<std::string> hardening_names();
+/// The values of a material's "hardening" entry: "none" (a fluid, no strength), then
+/// hardening_names().
+std::vector<std::string> hardening_choices();
 /// Declared constants of the law behind a set name (with that set's defaults), for
 /// --list-parameters and for calibration.
 std::vector<ParameterSpec> hardening_parameter_specs(const std::string& set_name);
 
-/// Builds the law named `set_name` ("JC paper", "JC fit", "CS fit", "RK"), reading overrides of
-/// its constants from `constants_scope` (for example "steel/hardening/A").
+/// Builds the law named `set_name` (a registered name), reading overrides of its constants from
+/// `constants_scope` (for example "steel/hardening/A").
 std::unique_ptr<HardeningLaw> make_hardening(const std::string& set_name,
                                              const Scope& constants_scope);
 

@@ -53,6 +53,7 @@ MaterialState Material::initial_state(std::uint64_t global_id) const {
     // D0_max means the same for JCf and DRf (D_c = 1) and LEf (D_c < 1). See docs/materials.md.
     state.damage = initial_damage_(global_id) * damage_->critical_damage();
     state.failed = state.damage >= damage_->critical_damage();
+    state.damage_variables = damage_->initial_variables();
   }
   return state;
 }
@@ -128,9 +129,15 @@ StressUpdate Material::update(const DeformationStep& step, MaterialState& state)
   // 6. Damage accumulation (Eq. 16) at the triaxiality eta = sigma_m / sigma_eq (Eq. 17).
   out.triaxiality = equivalent_stress > 0 ? -pressure / equivalent_stress : 0.0;
   if (damage_ && !state.failed) {
-    damage_->accumulate({plastic_increment, state.plastic_strain, state.plastic_strain_rate,
-                         equivalent_stress, out.triaxiality, state.temperature, state.plastic_work},
-                        state);
+    DamageInput in;
+    in.plastic_strain_increment = plastic_increment;
+    in.plastic_strain = state.plastic_strain;
+    in.plastic_strain_rate = state.plastic_strain_rate;
+    in.equivalent_stress = equivalent_stress;
+    in.triaxiality = out.triaxiality;
+    in.temperature = state.temperature;
+    in.plastic_work = state.plastic_work;
+    damage_->accumulate(in, state);
     // 7. Failure (Eq. 15): the point keeps only its compressive pressure.
     if (state.failed) {
       s.setZero();

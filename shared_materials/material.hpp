@@ -106,13 +106,15 @@ class Material {
 
 /// Builds the material described by subsection `scope` of a case file, for example:
 ///   subsection steel
-///     set eos = Mie-Gruneisen       # Mie-Gruneisen | JWL | ideal gas
-///     set hardening = CS fit        # none | JC paper | JC fit | CS fit | RK
-///     set damage = LEf              # none | JCf | LEf | DRf
+///     set eos = Mie-Gruneisen       # a name in eos_registry()
+///     set hardening = CS fit        # none or a name in hardening_registry()
+///     set damage = LEf              # none or a name in damage_registry()
 ///     set return mapping = Newton   # one-step | Newton
 ///     ...
 ///   end
-/// Every parameter and its default are listed by `ringfrag-material --list-parameters`.
+/// The registered names, and every parameter of the chosen models with its default, are listed
+/// by `ringfrag-material --list-parameters`. A solid's EOS (Mie-Gruneisen) defaults to the
+/// hardening "CS fit", any other to "none"; detonation products (JWL) burn by default.
 std::unique_ptr<Material> make_material(const Scope& scope);
 
 /// Scalar constants of a strength material read by make_material (elasticity, heat, initial

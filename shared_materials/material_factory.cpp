@@ -1,5 +1,6 @@
 // make_material: builds a Material from the entries of one case-file subsection.
 #include <cmath>
+#include <optional>
 
 #include "shared_materials/material.hpp"
 
@@ -54,11 +55,10 @@ std::vector<ParameterSpec> strength_parameter_specs() {
 
 std::unique_ptr<Material> make_material(const Scope& scope) {
   std::unique_ptr<EquationOfState> eos = make_eos(scope);
-  const bool solid = eos->name() == "Mie-Gruneisen";
-  std::vector<std::string> hardening_choices = {"none"};
-  for (const auto& n : hardening_names()) hardening_choices.push_back(n);
-  const std::string hardening_name = scope.get_string("hardening", solid ? "CS fit" : "none");
-  select_by_name(scope.path("hardening"), hardening_name, hardening_choices);
+  const std::string hardening_name =
+      scope.get_string("hardening", eos->solid() ? "CS fit" : "none");
+  select_by_name(scope.path("hardening"), hardening_name,
+                 hardening_choices());  // lists the choices if it is not there
 
   std::unique_ptr<HardeningLaw> hardening;
   std::unique_ptr<DamageModel> damage;
@@ -73,11 +73,11 @@ std::unique_ptr<Material> make_material(const Scope& scope) {
     initial_damage.seed = static_cast<std::uint64_t>(scope.get_integer("seed", 1));
   }
   std::unique_ptr<ProgrammedBurn> burn;
-  if (scope.get_bool("programmed burn", eos->name() == "JWL")) {
+  const std::optional<double> cj_relative_volume = eos->chapman_jouguet_relative_volume();
+  if (scope.get_bool("programmed burn", cj_relative_volume.has_value())) {
     burn = std::make_unique<ProgrammedBurn>(ProgrammedBurn::from_parameters(scope));
-    const auto* jwl = dynamic_cast<const JwlEos*>(eos.get());
-    if (jwl && scope.get_bool("programmed burn/compression burn", true)) {
-      burn->set_cj_relative_volume(jwl_cj_state(jwl->parameters()).relative_volume);
+    if (cj_relative_volume && scope.get_bool("programmed burn/compression burn", true)) {
+      burn->set_cj_relative_volume(*cj_relative_volume);
     }
   }
   const double temperature = scope.get(kInitialTemperature);

@@ -1,15 +1,21 @@
 # One GoogleTest executable per folder of tests; every TEST becomes a ctest entry.
 include(GoogleTest)
-file(GLOB RINGFRAG_MATERIAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/materials/*.cpp)
+file(GLOB RINGFRAG_MATERIAL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/materials/test_*.cpp)
+# Toy models that register themselves from outside shared_materials (materials/toy_models.hpp);
+# an object library, so their registration objects are always linked into a test that uses them.
+add_library(ringfrag_toy_models OBJECT materials/toy_models.cpp)
+target_link_libraries(ringfrag_toy_models PUBLIC ringfrag_materials)
+target_include_directories(ringfrag_toy_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/materials)
 add_executable(ringfrag-material-tests ${RINGFRAG_MATERIAL_TESTS})
-target_link_libraries(ringfrag-material-tests PRIVATE ringfrag_material_driver GTest::gtest_main)
+target_link_libraries(ringfrag-material-tests PRIVATE ringfrag_material_driver ringfrag_toy_models
+                                                      GTest::gtest_main)
 gtest_discover_tests(ringfrag-material-tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests of the executables (bad input gives a clear message, the driver writes CSV).
 add_test(NAME cli.material_driver_rejects_unknown_model
          COMMAND ringfrag-material --hardening "JC wrong")
 set_tests_properties(cli.material_driver_rejects_unknown_model PROPERTIES
-  PASS_REGULAR_EXPRESSION "unknown model name 'JC wrong'.*allowed: 'none', 'JC paper'")
+  PASS_REGULAR_EXPRESSION "unknown model name 'JC wrong'.*allowed: 'none', 'CS fit', 'JC fit', 'JC paper', 'RK', 'elastic'")
 
 add_test(NAME cli.material_driver_rejects_negative_hardening_exponent
          COMMAND ringfrag-material --set steel/hardening/n=-0.1)
@@ -30,6 +36,11 @@ add_test(NAME cli.material_driver_lists_documented_parameters
          COMMAND ringfrag-material --hardening RK --damage LEf --list-parameters)
 set_tests_properties(cli.material_driver_lists_documented_parameters PROPERTIES
   PASS_REGULAR_EXPRESSION "steel/hardening/B0 = 1.6e\\+09 Pa.*\\(RK\\) plasticity modulus at 0 K, Eq. 13 \\(Table 2\\).*steel/damage/S = ")
+
+add_test(NAME cli.material_driver_lists_registered_models
+         COMMAND ringfrag-material --list-parameters)
+set_tests_properties(cli.material_driver_lists_registered_models PROPERTIES
+  PASS_REGULAR_EXPRESSION "# hardening: 'none', 'CS fit', 'JC fit', 'JC paper', 'RK', 'elastic'\n# damage: 'none', 'DRf', 'JCf', 'LEf'")
 
 # The driver writes a CSV whose quasi-static JC-paper curve yields at A = 792 MPa (Table 1):
 # the checker reads the first plastic sample and compares it with A.

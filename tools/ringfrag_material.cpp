@@ -11,12 +11,22 @@ namespace {
 
 using namespace ringfrag;
 
-const char* kUsage = R"(usage: ringfrag-material [CASE.prm] [options]
+/// "a | b | c": a list of registered names for the usage text.
+std::string alternatives(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : " | ") + name;
+  return text;
+}
+
+std::string usage() {
+  return R"(usage: ringfrag-material [CASE.prm] [options]
 
 Drives one material point and writes one CSV per (strain rate, temperature) curve.
   --material NAME        subsection of the case file holding the material (default: steel)
-  --hardening NAME       none | JC paper | JC fit | CS fit | RK          (default: CS fit)
-  --damage NAME          none | JCf | LEf | DRf                          (default: none)
+  --hardening NAME       )" +
+         alternatives(hardening_choices()) + R"( (default: CS fit)
+  --damage NAME          )" +
+         alternatives(damage_names()) + R"( (default: none)
   --coupling C           damage-softening exponent c of Eq. 25 (0 = no coupling)
   --return-mapping NAME  Newton | one-step
   --path NAME            "uniaxial stress" (default) | "uniaxial strain"
@@ -28,9 +38,11 @@ Drives one material point and writes one CSV per (strain rate, temperature) curv
   -o DIR                 output folder (default out/material)
   --plot                 also write stress_strain.png (python3 + matplotlib)
   --title TEXT           plot title
-  --list-parameters      print every parameter of the chosen models with default, unit, source
+  --list-parameters      print the registered models and every parameter of the chosen ones
+                         with default, range, unit and source
 Quasi-static curves (rate < 1 s^-1) are isothermal unless steel/heating is set explicitly.
 )";
+}
 
 std::vector<double> parse_list(const std::string& option, const std::string& text) {
   std::vector<double> values;
@@ -70,7 +82,7 @@ Options parse(int argc, char** argv) {
       return argv[++i];
     };
     if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
+      std::cout << usage();
       std::exit(0);
     } else if (arg == "--material")
       o.material = value();
@@ -117,7 +129,20 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+/// The registered models, one line per kind: "# hardening: 'none', 'CS fit', ...".
+void list_models() {
+  auto print = [](const char* kind, const std::vector<std::string>& names) {
+    std::cout << "# " << kind << ":";
+    for (const auto& name : names) std::cout << " '" << name << "'";
+    std::cout << "\n";
+  };
+  print("eos", eos_names());
+  print("hardening", hardening_choices());
+  print("damage", damage_names());
+}
+
 void list_parameters(const Options& o) {
+  list_models();
   const Scope scope(o.parameters, o.material);
   const std::string hardening = scope.get_string("hardening", "CS fit");
   const std::string damage = scope.get_string("damage", "none");

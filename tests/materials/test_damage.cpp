@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tools/material_point/failure_strain.hpp"
 #include "test_support.hpp"
+#include "tools/material_point/failure_strain.hpp"
 
 namespace ringfrag {
 namespace {
@@ -17,13 +17,33 @@ std::unique_ptr<DamageModel> damage_model(const std::string& name, const std::st
   return make_damage(name, steel.sub("damage"), steel, 212e9, 0.29);
 }
 
+/// A point at rest as Material::initial_state makes it (the model's own variables initialised).
+MaterialState fresh_state(const DamageModel& model) {
+  MaterialState state;
+  state.damage_variables = model.initial_variables();
+  return state;
+}
+
+/// One quasi-static (1e-3 1/s) step at 293 K ending at plastic strain `strain`.
+DamageInput step_input(double increment, double strain, double stress, double eta, double work) {
+  DamageInput in;
+  in.plastic_strain_increment = increment;
+  in.plastic_strain = strain;
+  in.plastic_strain_rate = 1e-3;
+  in.equivalent_stress = stress;
+  in.triaxiality = eta;
+  in.temperature = 293;
+  in.plastic_work = work;
+  return in;
+}
+
 /// Accumulates `steps` equal increments of a constant stress path; returns the final damage.
 double integrate(const DamageModel& model, double total_strain, int steps, double stress,
                  double eta, MaterialState& state) {
   const double de = total_strain / steps;
   for (int n = 1; n <= steps; ++n) {
     state.plastic_work += stress * de;
-    model.accumulate({de, n * de, 1e-3, stress, eta, 293, state.plastic_work}, state);
+    model.accumulate(step_input(de, n * de, stress, eta, state.plastic_work), state);
   }
   return state.damage;
 }
@@ -49,7 +69,7 @@ TEST(Damage, TriaxialityCutoffStopsAccumulationBelowMinusOneThird) {
   for (const char* name : {"JCf", "LEf", "DRf"}) {
     const auto on = damage_model(name, "set eps_crit = 0\n", "set triaxiality cutoff = true\n");
     const auto off = damage_model(name, "set eps_crit = 0\n", "set triaxiality cutoff = false\n");
-    MaterialState a, b;
+    MaterialState a = fresh_state(*on), b = fresh_state(*off);
     integrate(*on, 0.2, 100, 1.2e9, -0.5, a);
     integrate(*off, 0.2, 100, 1.2e9, -0.5, b);
     EXPECT_EQ(a.damage, 0.0) << name;
@@ -60,13 +80,13 @@ TEST(Damage, TriaxialityCutoffStopsAccumulationBelowMinusOneThird) {
 TEST(Damage, ThresholdStrainDelaysAccumulation) {
   const auto model =
       damage_model("JCf", "", "set damage threshold = true\nset threshold strain = 0.1\n");
-  MaterialState state;
+  MaterialState state = fresh_state(*model);
   integrate(*model, 0.1, 100, 1e9, 1.0 / 3.0, state);
   EXPECT_EQ(state.damage, 0.0);
   // Beyond the threshold JCf accumulates d eps / eps_f: 0.1 / 1.746903 over the next 0.1.
   const double de = 1e-3;
   for (int n = 1; n <= 100; ++n)
-    model->accumulate({de, 0.1 + n * de, 1e-3, 1e9, 1.0 / 3.0, 293, 0}, state);
+    model->accumulate(step_input(de, 0.1 + n * de, 1e9, 1.0 / 3.0, 0), state);
   EXPECT_NEAR(state.damage, 0.1 / 1.7469030, 1e-8);  // eps_f to 8 digits
 }
 
@@ -80,7 +100,7 @@ TEST(Damage, LemaitreMatchesItsClosedFormUnderConstantStress) {
   const double k = std::pow(1.2e9 * 1.2e9 * r_nu / (2 * 212e9 * 40e6), 1.5) / 0.9;
   EXPECT_NEAR(k, 0.0274885, 1e-6);
   for (double strain : {0.5, 2.0, 5.0}) {
-    MaterialState state;
+    MaterialState state = fresh_state(*model);
     const double d = integrate(*model, strain, 50, 1.2e9, 1.0 / 3.0, state);
     const double closed_form = 1.0 - std::pow(1.0 - 4.0 * k * strain, 1.0 / 4.0);
     EXPECT_NEAR(d, closed_form, 1e-12) << strain;
@@ -91,13 +111,23 @@ TEST(Damage, DolinskiRittelMatchesItsClosedFormUnderConstantStress) {
   // Constant sigma: W = sigma eps, W_crit = sigma eps_crit, D = sigma (eps - eps_crit) / (W_frac -
   // W_crit). sigma = 1 GPa, eps_crit = 0.2, W_frac = 1.2 GJ/m^3: D = (eps - 0.2) / 1.0.
   const auto model = damage_model("DRf", "set eps_crit = 0.2\nset W_frac = 1.2e9\n");
-  MaterialState state;
+  MaterialState state = fresh_state(*model);
   integrate(*model, 0.15, 30, 1e9, 0.5, state);
   EXPECT_EQ(state.damage, 0.0);
-  state = MaterialState{};
+  EXPECT_LT(state.damage_variables[0], 0.0);  // W_crit: no onset yet
+  state = fresh_state(*model);
   integrate(*model, 0.7, 140, 1e9, 0.5, state);  // the onset falls inside a step (0.2 = 40 de)
   EXPECT_NEAR(state.damage, 0.5, 1e-12);
-  EXPECT_NEAR(state.damage_onset_work, 0.2e9, 1.0);
+  EXPECT_NEAR(state.damage_variables[0], 0.2e9, 1.0);  // W_crit = sigma eps_crit
+}
+
+TEST(Damage, DolinskiRittelStartsBeforeItsOnsetInEveryInitialState) {
+  // Material::initial_state takes the model's declared initial W_crit (negative: not reached),
+  // whatever the initial damage.
+  const auto m = test::steel("set damage = DRf\nset initial damage max = 0.3\n");
+  for (std::uint64_t id : {0u, 1u, 12345u}) EXPECT_LT(m->initial_state(id).damage_variables[0], 0);
+  const DamageVariables zero{};
+  EXPECT_EQ(test::steel("set damage = LEf\n")->initial_state(0).damage_variables, zero);
 }
 
 TEST(Damage, DolinskiRittelSofteningInTheFullStressUpdate) {

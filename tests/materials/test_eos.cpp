@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "shared_materials/eos.hpp"
+#include "shared_materials/eos_jwl.hpp"
 #include "shared_materials/parameters.hpp"
 #include "test_support.hpp"
 
