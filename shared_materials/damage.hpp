@@ -77,7 +77,7 @@ double coupling_factor(double damage, double critical_damage, double c);
 inline constexpr ParameterSpec kCouplingExponent = {
     "c", 0.3, 0, 100, "-", "softening exponent of Eq. 25; 0 = no coupling (study 4.3)"};
 /// Source of the constants chosen so that a model fails where JCf does in quasi-static tension.
-inline constexpr const char* kCalibratedToJohnsonCook =
+inline constexpr const char* kCalibratedToJcf =
     "calibrated: fails at the JCf strain in quasi-static tension, docs/damage_calibration.md";
 
 /// What a damage model's factory is given: its constants' subsection ("steel/damage"), the

@@ -11,21 +11,18 @@ namespace {
 
 constexpr const char* kName = "DRf";
 
-constexpr ParameterSpec kOnsetStrain = {
-    "eps_crit", 1.0, 0,
-    100,        "-", "onset plastic strain of Eq. 21 (chosen, docs/damage_calibration.md)"};
-constexpr ParameterSpec kFractureWork = {"W_frac", 2.06e9,  0,
-                                         1e13,     "J/m^3", kCalibratedToJohnsonCook};
-constexpr ParameterSpec kSofteningExponent = {"b", 2.0, 1e-3,
-                                              100, "-", "softening exponent of Eq. 22 (chosen)"};
-constexpr ParameterSpec kCritical = {
-    "D_c",
-    0.99,
-    1e-3,
-    1,
-    "-",
-    "failure damage: with the stress softened by 1 - D^b, D reaches 1 only "
-    "asymptotically (docs/damage_calibration.md)"};
+// Sources of the constants.
+constexpr const char* kOnsetChosen =
+    "onset plastic strain of Eq. 21 (chosen, docs/damage_calibration.md)";
+constexpr const char* kExponentChosen = "softening exponent of Eq. 22 (chosen)";
+constexpr const char* kFailureDamage =
+    "failure damage: with the stress softened by 1 - D^b, D reaches 1 only asymptotically "
+    "(docs/damage_calibration.md)";
+
+constexpr ParameterSpec kOnsetStrain = {"eps_crit", 1.0, 0, 100, "-", kOnsetChosen};
+constexpr ParameterSpec kFractureWork = {"W_frac", 2.06e9, 0, 1e13, "J/m^3", kCalibratedToJcf};
+constexpr ParameterSpec kSofteningExponent = {"b", 2.0, 1e-3, 100, "-", kExponentChosen};
+constexpr ParameterSpec kCritical = {"D_c", 0.99, 1e-3, 1, "-", kFailureDamage};
 
 /// damage_variables[kOnsetWork]: W_crit of Eq. 21 [J/m^3]; negative until eps_p reaches eps_crit.
 constexpr std::size_t kOnsetWork = 0;

@@ -8,13 +8,14 @@ namespace {
 
 constexpr const char* kName = "LEf";
 
-constexpr ParameterSpec kStrength = {"S", 29.6e6, 1, 1e12, "Pa", kCalibratedToJohnsonCook};
-constexpr ParameterSpec kExponent = {
-    "t", 1.0, 0.01, 20, "-", "Lemaitre exponent; typical 1-2 (REFERENCE.md section 2)"};
-constexpr ParameterSpec kCritical = {
-    "D_c", 1.0,
-    1e-3,  1,
-    "-",   "critical damage; 1 keeps Eq. 19-20 finite under coupling, docs/damage_calibration.md"};
+// Sources of the constants.
+constexpr const char* kTypicalExponent = "Lemaitre exponent; typical 1-2 (REFERENCE.md section 2)";
+constexpr const char* kCriticalChosen =
+    "critical damage; 1 keeps Eq. 19-20 finite under coupling, docs/damage_calibration.md";
+
+constexpr ParameterSpec kStrength = {"S", 29.6e6, 1, 1e12, "Pa", kCalibratedToJcf};
+constexpr ParameterSpec kExponent = {"t", 1.0, 0.01, 20, "-", kTypicalExponent};
+constexpr ParameterSpec kCritical = {"D_c", 1.0, 1e-3, 1, "-", kCriticalChosen};
 
 /// Lemaitre, Eq. 19-20.
 class LemaitreDamage : public DamageModel {

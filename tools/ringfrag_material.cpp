@@ -133,7 +133,9 @@ Options parse(int argc, char** argv) {
 void list_models() {
   auto print = [](const char* kind, const std::vector<std::string>& names) {
     std::cout << "# " << kind << ":";
-    for (const auto& name : names) std::cout << " '" << name << "'";
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      std::cout << (i == 0 ? " '" : ", '") << names[i] << "'";
+    }
     std::cout << "\n";
   };
   print("eos", eos_names());
@@ -158,9 +160,7 @@ void list_parameters(const Options& o) {
   if (hardening == "none") return;
   print(o.material, strength_parameter_specs(), "");
   print(o.material + "/hardening", hardening_parameter_specs(hardening), "(" + hardening + ") ");
-  if (damage != "none") {
-    print(o.material + "/damage", damage_parameter_specs(damage), "(" + damage + ") ");
-  }
+  print(o.material + "/damage", damage_parameter_specs(damage), "(" + damage + ") ");
 }
 
 std::string curve_name(double rate, double temperature) {

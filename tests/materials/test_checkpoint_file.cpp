@@ -26,6 +26,7 @@ TEST(CheckpointArchive, MaterialStateAndContainersComeBackBitForBit) {
   s.deviatoric_stress << 1.0 / 3.0, 2e8, -0.0, 4, 5, 6, 7, 8, std::nextafter(1.0, 2.0);
   s.plastic_strain = 0.1 + 0.2;  // not representable exactly: the bits must survive
   s.damage = 0.7;
+  s.damage_variables = {-1.0, 0.7 + 0.1};  // a damage model's own history (DRf: W_crit)
   s.lighting_time = -std::numeric_limits<double>::infinity();
   s.failed = true;
   std::vector<MaterialState> states(3, s);
@@ -60,6 +61,8 @@ TEST(CheckpointArchive, MaterialStateAndContainersComeBackBitForBit) {
   EXPECT_TRUE(std::signbit(states_in[0].deviatoric_stress(0, 2)));  // -0 stays -0
   EXPECT_TRUE(same_bits(states_in[1].plastic_strain, s.plastic_strain));
   EXPECT_EQ(states_in[1].lighting_time, s.lighting_time);
+  for (std::size_t k = 0; k < kDamageVariableCount; ++k)
+    EXPECT_TRUE(same_bits(states_in[2].damage_variables[k], s.damage_variables[k]));
   EXPECT_TRUE(states_in[0].failed);
   EXPECT_EQ(stresses_in[0], stresses[0]);
   EXPECT_EQ(stresses_in[1], stresses[1]);
