@@ -37,4 +37,12 @@ double positive_number(const std::string& option, const std::string& text) {
   return v;
 }
 
+void case_entry_option(CommandLine& line, const std::string& option, const std::string& entry,
+                       std::vector<std::string>& sets) {
+  line.option(option, [option, entry, &sets](const std::string& value) {
+    positive_number(option, value);
+    sets.push_back(entry + "=" + value);
+  });
+}
+
 }  // namespace ringfrag

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ringfrag {
 
@@ -31,5 +32,11 @@ class CommandLine {
 
 /// The value of a numeric option: a finite number > 0, else InputError naming the option.
 double positive_number(const std::string& option, const std::string& text);
+
+/// Registers `option` ("--dx") as a short form of `--set ENTRY=VALUE` ("dx"): the value must be a
+/// positive number and is appended to `sets` as "ENTRY=VALUE", so that it passes the declared
+/// range of the case entry like any other override.
+void case_entry_option(CommandLine& line, const std::string& option, const std::string& entry,
+                       std::vector<std::string>& sets);
 
 }  // namespace ringfrag

@@ -1,9 +1,5 @@
 #include "sph/run.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +14,7 @@
 #include <omp.h>
 #endif
 
+#include "run_support/child_process.hpp"
 #include "run_support/stop_signal.hpp"
 #include "sph/checkpoint.hpp"
 #include "sph/output/snapshot_writer.hpp"
@@ -26,8 +23,6 @@
 #include "sph/parallel/domain_decomposition.hpp"
 #include "sph/parallel/rank_zero_file.hpp"
 #include "sph/scene_registry.hpp"
-
-extern char** environ;
 
 namespace ringfrag::sph {
 namespace {
@@ -344,24 +339,10 @@ int run_scene(const Parameters& parameters, const RunOptions& options, const fs:
   return run.execute();
 }
 
-/// compare/plot_ring.py on the run's directory, started without a shell (the directory name is
-/// one argument, whatever it contains); its output goes to /dev/null.
+/// compare/plot_ring.py on the run's directory (no shell: run_support/child_process.hpp).
 void plot_ring(const fs::path& dir) {
   const std::string script = RINGFRAG_SOURCE_DIR "/compare/plot_ring.py";
-  std::vector<std::string> args = {RINGFRAG_PYTHON, script, dir.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  int status = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0) {
-    waitpid(pid, &status, 0);
-  }
-  posix_spawn_file_actions_destroy(&actions);
-  if (status != 0) {
+  if (run_program({RINGFRAG_PYTHON, script, dir.string()}, true) != 0) {
     std::cerr << "ringfrag-sph: warning: the plot script failed (" << RINGFRAG_PYTHON << " "
               << script << " " << dir.string() << ")\n";
   }

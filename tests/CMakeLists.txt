@@ -74,3 +74,9 @@ add_test(NAME style.function_lengths
                  ${PROJECT_SOURCE_DIR}/sph ${PROJECT_SOURCE_DIR}/fem
                  ${PROJECT_SOURCE_DIR}/shared_materials ${PROJECT_SOURCE_DIR}/run_support
                  ${PROJECT_SOURCE_DIR}/tools)
+
+# Child programs get an argument vector, not a shell command line (issue 16, item 5).
+add_test(NAME cli.plots_run_without_a_shell
+         COMMAND ${RINGFRAG_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell.py
+                 $<TARGET_FILE:ringfrag-material> $<TARGET_FILE:ringfrag-sph> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/no_shell)

@@ -14,8 +14,10 @@ const char* kUsage = R"(usage: [mpirun -np N] ringfrag-fem CASE [-o DIR] [--h ME
                     [--end-time SECONDS] [--set NAME=VALUE ...] [--restart FILE]
 
 Runs the FE scene of CASE (cases/*_pressure.prm, cases/verify_lame.prm, ...) to its end time.
-DIR defaults to out/<case name>/fem. --h sets the element size (default: fem/element size of
-the case, 1.5 mm). --set overrides any case parameter, e.g. --set steel/damage=none
+DIR defaults to out/<case name>/fem. --h X and --end-time X are short for
+--set "fem/element size=X" (default 1.5 mm) and --set "end time=X". --set overrides any case
+parameter, e.g. --set steel/damage=none; the overrides apply in command-line order and pass the
+same ranges as the case file's entries.
 --restart continues from a checkpoint (DIR/checkpoint.bin, written every `checkpoint interval`
 of simulated time and on SIGTERM/SIGINT) on the same number of ranks; give the same CASE, --h,
 --end-time and --set as the run that wrote it (docs/checkpoint.md).
@@ -25,18 +27,10 @@ SIGTERM/SIGINT after writing a checkpoint.
 
 /// The options of kUsage into RunOptions; false after --help.
 bool parse(int argc, char** argv, ringfrag::fem::RunOptions& o) {
-  using ringfrag::positive_number;
   ringfrag::CommandLine line;
   line.option("-o", [&](const std::string& v) { o.output_dir = v; });
-  // --h and --end-time set their case entries, as --set does.
-  line.option("--h", [&](const std::string& v) {
-    positive_number("--h", v);
-    o.sets.push_back("fem/element size=" + v);
-  });
-  line.option("--end-time", [&](const std::string& v) {
-    positive_number("--end-time", v);
-    o.sets.push_back("end time=" + v);
-  });
+  ringfrag::case_entry_option(line, "--h", "fem/element size", o.sets);
+  ringfrag::case_entry_option(line, "--end-time", "end time", o.sets);
   line.option("--set", [&](const std::string& v) { o.sets.push_back(v); });
   line.option("--restart", [&](const std::string& v) { o.restart_file = v; });
   return line.parse(argc, argv, kUsage, o.case_file);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "run_support/child_process.hpp"
 #include "tools/material_point/material_point.hpp"
 
 namespace {
@@ -204,12 +205,13 @@ int run(const Options& o) {
     std::cerr << "ringfrag-material: warning: parameter '" << entry << "' was not used\n";
   }
   if (!o.plot) return 0;
-  std::string command = RINGFRAG_PYTHON " '" RINGFRAG_SOURCE_DIR
-                                        "/compare/plot_stress_strain.py' -o '" +
-                        o.output + "/stress_strain.png'";
-  if (!o.title.empty()) command += " --title '" + o.title + "'";
-  for (const auto& f : files) command += " '" + f + "'";
-  return std::system(command.c_str()) == 0 ? 0 : 3;
+  // The plot script runs without a shell (run_support/child_process.hpp): names are arguments.
+  std::vector<std::string> command = {RINGFRAG_PYTHON,
+                                      RINGFRAG_SOURCE_DIR "/compare/plot_stress_strain.py", "-o",
+                                      o.output + "/stress_strain.png"};
+  if (!o.title.empty()) command.insert(command.end(), {"--title", o.title});
+  command.insert(command.end(), files.begin(), files.end());
+  return run_program(command, false) == 0 ? 0 : 3;
 }
 
 }  // namespace

@@ -20,6 +20,8 @@ const char* kUsage = R"(usage: [mpirun -np RANKS] ringfrag-sph CASE [-o DIR] [--
 Runs the SPH scene of CASE (cases/*.prm) to its end time. DIR defaults to out/<case name>/sph.
 --threads sets the OpenMP threads of each MPI rank.
 --set overrides any case parameter, e.g. --set steel/damage=none --set steel/initial damage max=0.3
+--dx X and --end-time X are short for --set dx=X and --set "end time=X"; the overrides apply in
+command-line order and pass the same ranges as the case file's entries.
 --restart continues from a checkpoint (DIR/checkpoint.bin, written every `checkpoint interval`
 of simulated time and on SIGTERM/SIGINT); give the same CASE, --dx, --end-time and --set as the
 run that wrote it (docs/checkpoint.md).
@@ -32,15 +34,8 @@ bool parse(int argc, char** argv, ringfrag::sph::RunOptions& o) {
   using ringfrag::positive_number;
   ringfrag::CommandLine line;
   line.option("-o", [&](const std::string& v) { o.output_dir = v; });
-  // --dx and --end-time set their case entries, as --set does.
-  line.option("--dx", [&](const std::string& v) {
-    positive_number("--dx", v);
-    o.sets.push_back("dx=" + v);
-  });
-  line.option("--end-time", [&](const std::string& v) {
-    positive_number("--end-time", v);
-    o.sets.push_back("end time=" + v);
-  });
+  ringfrag::case_entry_option(line, "--dx", "dx", o.sets);
+  ringfrag::case_entry_option(line, "--end-time", "end time", o.sets);
   line.option("--threads", [&](const std::string& v) {
     o.threads = static_cast<int>(positive_number("--threads", v));
   });
