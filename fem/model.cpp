@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -99,6 +100,7 @@ void ExplicitModel::setup(const MeshData& mesh, Vector3 initial_velocity) {
     }
   }
   share_exposure();
+  if (settings_.bore_speed > 0) find_driven_nodes();
   velocity_.update_ghost_values();
   displacement_.update_ghost_values();
   compute_forces(false, 0.0);
@@ -221,6 +223,7 @@ void ExplicitModel::step() {
     v = ((1 - 0.5 * c * dt_mean) * v + dt_mean * a) / (1 + 0.5 * c * dt_mean);
     if (dof_component_[i] == 2) constrain_axial(i, before, v, dt);
   }
+  if (!driven_nodes_.empty()) drive_bore(dt_mean, dt);
   if (c > 0) {  // the work of the damping forces c m v, booked as dissipated
     for (unsigned i = 0; i < n; ++i)
       damping_work_ += dt * c * mass_.local_element(i) * std::pow(velocity_.local_element(i), 2);
@@ -263,6 +266,43 @@ void ExplicitModel::constrain_axial(unsigned i, double before, double& v, double
   // change, m (v_landing^2 - v_before^2) / 2. Zero for a node resting on the wall.
   damping_work_ += 0.5 * mass_.local_element(i) * (before + landing) * (v - landing);
   v = landing;
+}
+
+void ExplicitModel::find_driven_nodes() {
+  std::set<std::array<unsigned, 2>> nodes;
+  const unsigned owned = velocity_.locally_owned_size();
+  for (const Element& e : elements_) {
+    for (int f : e.bore_faces) {
+      for (int a : face_nodes(f)) {
+        if (e.dofs[3 * a] < owned) nodes.insert({e.dofs[3 * a], e.dofs[3 * a + 1]});
+      }
+    }
+  }
+  driven_nodes_.assign(nodes.begin(), nodes.end());
+  drive_force_.assign(driven_nodes_.size(), 0.0);
+}
+
+void ExplicitModel::drive_bore(double dt_mean, double dt) {
+  const double t = time_ + 0.5 * dt;  // the half step the velocity belongs to
+  const double ramp = settings_.bore_speed_ramp;
+  const double speed = settings_.bore_speed * (ramp > 0 ? std::min(t / ramp, 1.0) : 1.0);
+  const double c = settings_.damping;
+  for (std::size_t k = 0; k < driven_nodes_.size(); ++k) {
+    const auto [ix, iy] = driven_nodes_[k];
+    const double x = reference_.local_element(ix) + displacement_.local_element(ix);
+    const double y = reference_.local_element(iy) + displacement_.local_element(iy);
+    const double r = std::hypot(x, y);
+    const double ux = x / r, uy = y / r;
+    double& vx = velocity_.local_element(ix);
+    double& vy = velocity_.local_element(iy);
+    // The force that turns the free update into the prescribed velocity, along r.
+    const double m = mass_.local_element(ix);
+    const double dvr = (speed * ux - vx) * ux + (speed * uy - vy) * uy;
+    drive_force_[k] = m * dvr * (1 + 0.5 * c * dt_mean) / dt_mean;
+    vx = speed * ux;
+    vy = speed * uy;
+    external_work_ += dt * drive_force_[k] * speed;
+  }
 }
 
 void ExplicitModel::compute_forces(bool advance_material, double dt) {
@@ -530,7 +570,26 @@ RingMeasures ExplicitModel::measure() const {
   m.ring.hoop_stress_mid = hoop[1] > 0 ? hoop[0] / hoop[1] : 0.0;
   m.bore_pressure = hoop[3] > 0 ? hoop[2] / hoop[3] : 0.0;
   m.bore_force = hoop[2];
+  if (settings_.bore_speed > 0) driven_bore_measures(m);
   return m;
+}
+
+void ExplicitModel::driven_bore_measures(RingMeasures& m) const {
+  // The reaction pressure: the drive's radial force over the bore's current area 2 pi a L (a:
+  // the mean radius of the bore nodes, L: the axial extent of the mesh).
+  double sums[3] = {0, 0, 0};  // force, radius sum, nodes
+  for (std::size_t k = 0; k < driven_nodes_.size(); ++k) {
+    const auto [ix, iy] = driven_nodes_[k];
+    sums[0] += drive_force_[k];
+    sums[1] += std::hypot(reference_.local_element(ix) + displacement_.local_element(ix),
+                          reference_.local_element(iy) + displacement_.local_element(iy));
+    sums[2] += 1;
+  }
+  Utilities::MPI::sum(sums, comm_, sums);
+  const double bore_radius = sums[2] > 0 ? sums[1] / sums[2] : 0.0;
+  const double area = 2 * 3.14159265358979323846 * bore_radius * m.length;
+  m.bore_force = sums[0];
+  m.bore_pressure = area > 0 ? sums[0] / area : 0.0;
 }
 
 std::vector<PointSample> ExplicitModel::point_samples() const {

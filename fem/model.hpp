@@ -51,6 +51,11 @@ struct ModelSettings {
   /// Failed points (D >= D_c) that erode an element, 1 ... kPoints (fem/erosion.hpp; LS-DYNA
   /// *MAT_ADD_EROSION NUMFIP). Default and the measurements behind it: docs/fem.md, "Erosion".
   int erosion_failed_points = 1;
+  /// A driven bore (the expanding-tube check, cases/verify_expanding_tube.prm): > 0 moves every
+  /// bore node radially outwards at this speed [m/s], reached linearly over `bore_speed_ramp`
+  /// [s]. The bore's reaction pressure is then the history's bore_pressure.
+  double bore_speed = 0;
+  double bore_speed_ramp = 0;
 };
 
 /// Pressure [Pa] on a bore face at time t [s], given the face centre now and at t = 0 [m].
@@ -147,6 +152,13 @@ class ExplicitModel {
   /// Plane strain and the rigid wall act on the half-step axial velocity v of dof i (before:
   /// its previous value) before the drift over dt.
   void constrain_axial(unsigned i, double before, double& v, double dt);
+  /// Driven bore: sets the half-step velocity of the bore nodes to the prescribed one and
+  /// books the force that takes and its work (dt_mean: the velocity update's step).
+  void drive_bore(double dt_mean, double dt);
+  /// The locally owned bore nodes (x and y dof) of a driven bore.
+  void find_driven_nodes();
+  /// bore_pressure and bore_force of a driven bore: the reaction (all ranks).
+  void driven_bore_measures(RingMeasures& m) const;
 
   MPI_Comm comm_;
   const Material& material_;
@@ -183,6 +195,10 @@ class ExplicitModel {
     bool eroded = false;
   };
   std::vector<Element> elements_;
+  /// Driven bore: each locally owned bore node's (x dof, y dof), and the radial force [N] the
+  /// drive applied to it in the last step.
+  std::vector<std::array<unsigned, 2>> driven_nodes_;
+  std::vector<double> drive_force_;
 
   double time_ = 0, stable_time_step_ = 0, previous_time_step_ = 0;
   double external_work_ = 0, damping_work_ = 0, total_mass_ = 0;

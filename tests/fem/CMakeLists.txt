@@ -16,6 +16,7 @@ endfunction()
 # docs/fem.md: what each check compares, the measured numbers and wall times.
 ringfrag_fem_check(lame check_lame.py)
 ringfrag_fem_check(plastic_collapse check_plastic_collapse.py)
+ringfrag_fem_check(expanding_tube check_expanding_tube.py)
 ringfrag_fem_check(ranks check_ranks.py)
 ringfrag_fem_check(taylor_bar check_taylor_bar.py)
 ringfrag_fem_check(bore_table check_bore_table.py)
