@@ -277,6 +277,10 @@ int SphRun<dim>::execute() {
     return 1;
   }
   finish(signal != 0 ? RunStatus::interrupted : RunStatus::completed);
+  if (signal != 0 && ranks_.root()) {
+    std::cerr << "ringfrag-sph: interrupted by signal " << signal << "; restart with --restart "
+              << checkpoint_file_.string() << "\n";
+  }
   return signal != 0 ? 128 + signal : 0;
 }
 
