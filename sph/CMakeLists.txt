@@ -48,6 +48,7 @@ add_library(ringfrag_sph_archive STATIC
   scenes/common.cpp
   scenes/one_dimensional.cpp
   scenes/cylinders.cpp
+  scenes/ring_layout.cpp
   scenes/solid_bodies.cpp
   scenes/noh.cpp
   scenes/rubber_rings.cpp

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "shared_materials/initial_damage.hpp"
 #include "shared_materials/parameters.hpp"
 #include "sph/simulation.hpp"
 
@@ -75,25 +74,6 @@ Scene<dim> start_scene(const std::string& name, const Parameters& parameters, do
   s.settings = read_settings(parameters, read_spacing(parameters, default_dx));
   s.end_time = parameters.get_double_in("end time", default_end_time, 1e-12, 1e3);
   return s;
-}
-
-/// Optional random perturbation of the lattice: `lattice jitter` (fraction of dx, default 0:
-/// off) moves each coordinate of each particle by up to +-jitter dx / 2, from a counter-based
-/// hash of (`lattice jitter seed`, id), so it is the same for any thread or rank count. Not in
-/// the study; it lets a user check whether cracks follow the lattice's symmetry axes.
-template <int dim>
-void jitter_lattice(Scene<dim>& scene, const Parameters& parameters) {
-  const double jitter = parameters.get_double_in("lattice jitter", 0.0, 0.0, 0.5);
-  if (jitter == 0) return;
-  const auto seed = static_cast<std::uint64_t>(parameters.get_integer("lattice jitter seed", 1));
-  const double amplitude = jitter * scene.settings.particle_spacing;
-  Particles<dim>& p = scene.particles;
-  for (std::size_t a = 0; a < p.n_real; ++a) {
-    for (int d = 0; d < dim; ++d) {
-      const double u = uniform_hash(seed, 3 * p.id[a] + static_cast<std::uint64_t>(d));
-      p.position[a][d] += amplitude * (u - 0.5);
-    }
-  }
 }
 
 /// Appends material `name` of the case, with its SPH numerics, to the scene.

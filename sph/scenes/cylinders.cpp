@@ -2,10 +2,11 @@
 // ring alone loaded on its bore by the analytic JWL-isentrope pressure (BorePressure, the
 // solver-comparison scene, loading mode (a)), and the 2D plane-strain section (the Gurney check,
 // an infinitely long cylinder).
-// Ring and charge on one cubic (square) lattice of spacing dx, as in the study (Section 2.7):
-// lattice points at (i + 1/2) dx in x and y (symmetric about the axis) and (k + 1/2) dx in z
-// (the ring's lower face at z = 0). Steel where ri <= r < ro and 0 <= z < h; Composition B where
-// r < ri and -x1 <= z < h + x2 (REFERENCE.md section 1).
+// Ring and charge are laid out by `layout` (sph/scenes/ring_layout.hpp; default the
+// ring-conforming cylindrical layers, `cubic` the study's lattice, Section 2.7), each particle
+// with the mass of its cell's exact volume. Steel where ri <= r < ro and 0 <= z < h; Composition
+// B where r < ri and -x1 <= z < h + x2 (REFERENCE.md section 1), its axial layers meeting the
+// ring's at z = 0 and z = h.
 #include <cmath>
 #include <memory>
 
@@ -13,25 +14,35 @@
 #include "shared_materials/bore_pressure.hpp"
 #include "sph/scene_outputs.hpp"
 #include "sph/scene_registry.hpp"
+#include "sph/scenes/ring_layout.hpp"
 
 namespace ringfrag::sph {
 namespace {
 
-/// Adds one lattice particle of material `index`.
+/// Adds the particles of `sites` as material `index` with `role`, numbered from `id` on: mass
+/// rho0 V and smoothing length h = factor V^(1/dim) from each site's cell volume V, the h the
+/// solver keeps from the first step on (h = factor (m / rho)^(1/dim), `variable smoothing
+/// length`); V is about dx^dim in either layout. Returns the indices of the particles of the
+/// innermost radial layer.
 template <int dim>
-void add_point(Scene<dim>& scene, const Vec<dim>& x, double dx, int index, Role role,
-               std::uint64_t id) {
+std::vector<std::size_t> add_sites(Scene<dim>& scene, const std::vector<Site<dim>>& sites,
+                                   int index, Role role, std::uint64_t& id) {
   const Material& m = *scene.materials[index];
   const double rho = m.reference_density();
-  const double volume = std::pow(dx, dim);
-  ringfrag::MaterialState state = m.initial_state(id);
-  if (const ProgrammedBurn* burn = m.burn()) {
-    Vector3 x3 = Vector3::Zero();
-    x3.head<dim>() = x;
-    state.lighting_time = burn->lighting_time(x3);
+  std::vector<std::size_t> innermost;
+  for (const Site<dim>& site : sites) {
+    ringfrag::MaterialState state = m.initial_state(id);
+    if (const ProgrammedBurn* burn = m.burn()) {
+      Vector3 x3 = Vector3::Zero();
+      x3.head<dim>() = site.position;
+      state.lighting_time = burn->lighting_time(x3);
+    }
+    if (site.radial_layer == 0) innermost.push_back(scene.particles.size());
+    const double h = scene.settings.smoothing_factor * std::pow(site.volume, 1.0 / dim);
+    scene.particles.add(site.position, Vec<dim>::Zero(), rho * site.volume, rho,
+                        m.initial_specific_internal_energy(), h, index, role, id++, state);
   }
-  scene.particles.add(x, Vec<dim>::Zero(), rho * volume, rho, m.initial_specific_internal_energy(),
-                      scene.settings.smoothing_factor * dx, index, role, id, state);
+  return innermost;
 }
 
 /// Copy of the case with the detonation point defaulting to `point` (m).
@@ -67,26 +78,15 @@ Scene<3> build_ring(const Parameters& parameters) {
   add_material(s, p, "steel");
   add_material(s, p, "explosive");
 
-  const int n_xy = static_cast<int>(std::ceil(d.outer_radius / dx));
-  const int k_lo = static_cast<int>(std::floor(-d.charge_extension_left / dx));
-  const int k_hi = static_cast<int>(std::ceil((d.height + d.charge_extension_right) / dx));
+  const LayoutChoice layout = read_layout(p);
+  const CylinderRegion steel{d.inner_radius, d.outer_radius, {0.0, d.height}};
+  const CylinderRegion charge{
+      0.0,
+      d.inner_radius,
+      {-d.charge_extension_left, 0.0, d.height, d.height + d.charge_extension_right}};
   std::uint64_t id = 0;
-  for (int k = k_lo; k < k_hi; ++k) {
-    for (int j = -n_xy; j < n_xy; ++j) {
-      for (int i = -n_xy; i < n_xy; ++i) {
-        const Vec<3> x((i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
-        const double r = std::hypot(x[0], x[1]);
-        const bool in_ring_height = x[2] >= 0 && x[2] < d.height;
-        const bool in_charge =
-            x[2] >= -d.charge_extension_left && x[2] < d.height + d.charge_extension_right;
-        if (r >= d.inner_radius && r < d.outer_radius && in_ring_height) {
-          add_point(s, x, dx, 0, Role::ring, id++);
-        } else if (r < d.inner_radius && in_charge) {
-          add_point(s, x, dx, 1, Role::explosive, id++);
-        }
-      }
-    }
-  }
+  add_sites(s, layout_sites<3>(steel, layout, dx, 0), 0, Role::ring, id);
+  add_sites(s, layout_sites<3>(charge, layout, dx, 1), 1, Role::explosive, id);
   // Far-away products no longer act on the ring: remove them (domain box, case parameters).
   const Scope ring(p, "ring");
   const double radius = ring.get({"domain radius", 4.0 * d.outer_radius, 1e-3, 100, "m",
@@ -95,7 +95,6 @@ Scene<3> build_ring(const Parameters& parameters) {
                                   "beyond the charge ends (default 2 ro)"});
   s.boundaries.domain_lower = Vec<3>(-radius, -radius, -d.charge_extension_left - margin);
   s.boundaries.domain_upper = Vec<3>(radius, radius, d.height + d.charge_extension_right + margin);
-  jitter_lattice(s, p);
   return s;
 }
 
@@ -106,46 +105,29 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   Scene<3> s = start_scene<3>("ring pressure", p, 1.5e-3, 30e-6);
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
-  const int n_xy = static_cast<int>(std::ceil(d.outer_radius / dx));
-  const int n_z = static_cast<int>(std::ceil(d.height / dx));
+  const CylinderRegion steel{d.inner_radius, d.outer_radius, {0.0, d.height}};
   std::uint64_t id = 0;
-  for (int k = 0; k < n_z; ++k) {
-    for (int j = -n_xy; j < n_xy; ++j) {
-      for (int i = -n_xy; i < n_xy; ++i) {
-        const Vec<3> x((i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx);
-        const double r = std::hypot(x[0], x[1]);
-        if (r >= d.inner_radius && r < d.outer_radius && x[2] < d.height) {
-          add_point(s, x, dx, 0, Role::ring, id++);
-        }
-      }
-    }
-  }
-  // The bore surface: the innermost lattice layer (r < ri + dx). Its particles share the bore's
-  // area 2 pi ri h, so the total force is exact; the force pushes along -n, n = -r_hat (the
-  // ring's outward normal at the bore points to the axis).
-  Particles<3>& q = s.particles;
-  std::vector<std::size_t> surface;
-  double radius_sum = 0;
-  for (std::size_t a = 0; a < q.n_real; ++a) {
-    const double r = std::hypot(q.position[a][0], q.position[a][1]);
-    if (r < d.inner_radius + dx) {
-      surface.push_back(a);
-      radius_sum += r;
-    }
-  }
+  // The bore surface: the innermost layer (cylindrical: the layer at ri + dr / 2; cubic: the
+  // lattice points with r < ri + dx). Its particles share the bore's area 2 pi ri h in
+  // proportion to their cell volumes (an equal share of the layer's circumference and height
+  // for each), so the total force is exact; the force pushes along -n, n = -r_hat (the ring's
+  // outward normal at the bore points to the axis). The ring's mass is exact in every layout
+  // (its cells tile the annulus), so each section's acceleration F / M is the real ring's and
+  // the load needs no rescaling (before the layouts of issue 13 the cubic lattice's ring was
+  // 3.3 % light at dx = 1.5 mm and the load was scaled by the mass ratio to hide it).
+  const std::vector<std::size_t> surface =
+      add_sites(s, layout_sites<3>(steel, read_layout(p), dx, 0), 0, Role::ring, id);
   if (surface.empty()) throw InputError("ring pressure: no particle on the bore (dx too large?)");
-  // The lattice ring's mass differs from the real ring's (layers of dx do not fill the height,
-  // the square lattice not the annulus: -3.3 % for 1:1 at dx = 1.5 mm, +4.7 % for 2:1). The
-  // bore load is scaled by the same ratio, so each section's acceleration F / M is the real
-  // ring's and the SPH ring can be compared with the FE mesh of the exact ring.
-  const double pi = 3.14159265358979323846;
-  const double exact_volume =
-      pi * (d.outer_radius * d.outer_radius - d.inner_radius * d.inner_radius) * d.height;
-  const double mass_ratio = q.n_real * std::pow(dx, 3) / exact_volume;
-  const double area = 2.0 * pi * d.inner_radius * d.height * mass_ratio / surface.size();
+  Particles<3>& q = s.particles;
+  double radius_sum = 0, surface_volume = 0;
+  for (std::size_t a : surface) {
+    radius_sum += std::hypot(q.position[a][0], q.position[a][1]);
+    surface_volume += q.mass[a] / q.density[a];
+  }
+  const double bore_area = 2.0 * 3.14159265358979323846 * d.inner_radius * d.height;
   for (std::size_t a : surface) {
     const double r = std::hypot(q.position[a][0], q.position[a][1]);
-    q.surface_area[a] = area;
+    q.surface_area[a] = bore_area * (q.mass[a] / q.density[a]) / surface_volume;
     q.surface_normal[a] = Vec<3>(-q.position[a][0] / r, -q.position[a][1] / r, 0.0);
   }
   // The loading (`bore/loading = analytic | table`, shared_materials/bore_pressure.hpp). For the
@@ -172,18 +154,11 @@ Scene<2> build_gurney(const Parameters& parameters) {
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
   add_material(s, p, "explosive");
-  const int n = static_cast<int>(std::ceil(d.outer_radius / dx));
+  const LayoutChoice layout = read_layout(p);
   std::uint64_t id = 0;
-  for (int j = -n; j < n; ++j) {
-    for (int i = -n; i < n; ++i) {
-      const Vec<2> x((i + 0.5) * dx, (j + 0.5) * dx);
-      const double r = x.norm();
-      if (r >= d.inner_radius && r < d.outer_radius)
-        add_point(s, x, dx, 0, Role::ring, id++);
-      else if (r < d.inner_radius)
-        add_point(s, x, dx, 1, Role::explosive, id++);
-    }
-  }
+  add_sites(s, layout_sites<2>({d.inner_radius, d.outer_radius, {}}, layout, dx, 0), 0, Role::ring,
+            id);
+  add_sites(s, layout_sites<2>({0.0, d.inner_radius, {}}, layout, dx, 1), 1, Role::explosive, id);
   const double radius = 5.0 * d.outer_radius;
   s.boundaries.domain_lower = Vec<2>(-radius, -radius);
   s.boundaries.domain_upper = Vec<2>(radius, radius);
