@@ -9,7 +9,10 @@ internal_energy_j, total_energy_j) and fragments.csv (fragment_id, mass_kg, n_pa
 z_m, vx_mps, vy_mps, vz_mps; may have no rows). Panels: (a) mean radial velocity, with the Gurney
 velocity as a dashed line if given; (b) mean radius; (c) mid-wall hoop stress, maximum damage and
 failed mass fraction; (d) energies and the relative drift of the total; (e) cumulative fragment
-number N(>= m) on a log mass axis; (f) a table of end-of-run numbers. One colour per run; the line
+number N(>= m) on a log mass axis; (f) a table of end-of-run numbers, with the lattice-symmetry
+measure (compare/lattice_symmetry.py: the fragments of >= 1 g with a partner of the same mass
+at a place related by a symmetry of the cubic lattice, and the mean of random placements of the
+same masses), also printed for each run. One colour per run; the line
 style tells the quantity where a panel shows several. With one run the default output is
 RUN_DIR/ring.png; with several, -o is required. The PNG is written atomically (temporary + rename).
 
@@ -27,6 +30,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lattice_symmetry  # noqa: E402
 
 HISTORY_COLUMNS = ["time_s", "ring_mean_radius_m", "ring_mean_radial_velocity_mps",
                    "ring_hoop_stress_mid_pa", "ring_max_damage", "failed_mass_fraction",
@@ -176,12 +182,24 @@ def plot_fragment_masses(ax, runs):
     ax.legend(fontsize=8, loc="upper right")
 
 
+def symmetry_of(fragments):
+    """lattice_symmetry's measure and random reference of a run's fragments (a dict)."""
+    masses = fragments["mass_kg"]
+    centres = np.column_stack([fragments["x_m"], fragments["y_m"], fragments["z_m"]])
+    fraction, paired, considered = lattice_symmetry.paired_fraction(masses, centres)
+    mean, p95 = lattice_symmetry.random_reference(masses, centres)
+    return dict(fraction=fraction, paired=paired, considered=considered, random_mean=mean,
+                random_p95=p95)
+
+
 def summary_rows(run):
     h, masses = run["history"], run["fragments"]["mass_kg"]
     heaviest = f"{np.max(masses) * 1e3:.3g}" if len(masses) else "-"
+    sym = run.get("symmetry") or symmetry_of(run["fragments"])
     return [f"{h['time_s'][-1] * 1e6:.4g}", f"{h['ring_mean_radial_velocity_mps'][-1]:.4g}",
             f"{h['ring_mean_radius_m'][-1] * 1e3:.4g}", f"{np.max(h['ring_max_damage']):.3g}",
             f"{h['failed_mass_fraction'][-1]:.3g}", f"{len(masses)}", heaviest,
+            f"{sym['paired']}/{sym['considered']} (random {sym['random_mean']:.2f})",
             f"{np.max(np.abs(energy_drift(h))) * 100:.3g}"]
 
 
@@ -189,7 +207,7 @@ def plot_summary(ax, runs):
     ax.axis("off")
     names = ["end time [µs]", "final radial velocity [m/s]", "final mean radius [mm]",
              "max damage [-]", "failed mass fraction [-]", "fragments", "heaviest fragment [g]",
-             "max |energy drift| [%]"]
+             "lattice-symmetric (>= 1 g)", "max |energy drift| [%]"]
     columns = [summary_rows(run) for run in runs]
     table = ax.table(cellText=[list(row) for row in zip(*columns)], rowLabels=names,
                      colLabels=[run["label"] for run in runs], loc="center", cellLoc="right")
@@ -249,6 +267,9 @@ def main(argv=None):
     runs = [dict(label=label, color=cycle[i % len(cycle)], history=read_history(run_dir),
                  fragments=read_fragments(run_dir))
             for i, (run_dir, label) in enumerate(zip(args.runs, args.labels))]
+    for run in runs:
+        run["symmetry"] = symmetry_of(run["fragments"])
+        print(f"plot_ring: {run['label']}: {lattice_symmetry.describe(run['symmetry'])}")
     plot_runs(runs, args.output, args.gurney)
     print(f"plot_ring: wrote {args.output}")
 

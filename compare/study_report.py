@@ -22,6 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import lattice_symmetry  # noqa: E402  (compare/lattice_symmetry.py: the lattice's imprint)
 import plot_snapshot  # noqa: E402  (compare/plot_snapshot.py: the particle drawing)
 
 # Material values of the sanity band (SI). rho and c0: the steel of the case files
@@ -61,6 +62,7 @@ QUANTITIES = [
     ("largest_fragment_g", "largest [g]", 1.0),
     ("median_fragment_g", "median [g]", 1.0),
     ("dust_fraction", "dust fraction", 1.0),
+    ("lattice_symmetric", "lattice-symmetric", 1.0),
     ("first_failure_us", "first failure [us]", 1.0),
     ("wall_time_s", "wall [s]", 1.0),
 ]
@@ -115,6 +117,8 @@ def load_run(run_dir):
         "largest_fragment_g": (summary.get("largest_fragment_kg") or 0.0) * 1e3,
         "median_fragment_g": float(np.median(masses)) * 1e3 if masses.size else math.nan,
         "dust_fraction": (summary.get("dust_mass_kg") or 0.0) / ring_mass,
+        "lattice_symmetric": lattice_symmetry.paired_fraction(
+            *lattice_symmetry.read_fragments(run_dir))[0],
         "first_failure_us": t_fail * 1e6 if t_fail is not None else math.nan,
         "wall_time_s": summary.get("wall_time_s", math.nan),
         "strain_rate_failure": rate_fail, "radius_failure": r_fail,
@@ -295,7 +299,10 @@ def write_report(study, out_dir, runs):
              "| ring | variant | seeds | " + " | ".join(h for _, h, _ in QUANTITIES) + " |",
              "|" + "---|" * (3 + len(QUANTITIES)), *md_rows, "",
              "Dust: failed particles and single-particle groups, as a fraction of the ring mass. "
-             "Median: of the fragments in fragments.csv (seed mean).", "",
+             "Median: of the fragments in fragments.csv (seed mean). Lattice-symmetric: the "
+             "fraction of the fragments of >= 1 g with a partner of the same mass (2 %) within "
+             "3 mm of a place related by a symmetry of the cubic lattice "
+             "(compare/lattice_symmetry.py).", "",
              "## Fragment count against the Grady and Mott estimates", "",
              "| ring | variant | fragments | eps_dot at first failure [1/s] | Grady N | Mott N | "
              "first separation [us] | eps_dot there [1/s] | Grady N | Mott N |",

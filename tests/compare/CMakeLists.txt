@@ -8,3 +8,8 @@ foreach(check scaled window hoop missing fragments help)
                    ${ringfrag_compare_tool} ${CMAKE_CURRENT_BINARY_DIR}/${check} ${check})
   set_tests_properties(compare.ringfrag_compare_${check} PROPERTIES TIMEOUT 120)
 endforeach()
+# compare/lattice_symmetry.py on constructed fragment lists (check_lattice_symmetry.py).
+add_test(NAME compare.lattice_symmetry
+         COMMAND ${RINGFRAG_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_lattice_symmetry.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/lattice_symmetry)
+set_tests_properties(compare.lattice_symmetry PROPERTIES TIMEOUT 120)
