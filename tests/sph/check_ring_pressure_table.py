@@ -19,8 +19,11 @@ Independent values:
    1 + U_s (t1 - t_mid) / (2 ri) = 1.20 (release from the outer and axial faces lowers it):
    accept 0.98 .. that bound.
 3. Recording: the ring on its charge writes bore_pressure.csv with the header time_s,z_m,
-   pressure_pa, the same z set at every time, bins at z = 1.5, 4.5, 7.5 mm (lattice points at
-   (k + 1/2) dx inside 0 <= z < 9.5 mm, each bin one dx), p = 0 at t = 0, p < 1 % of P_CJ
+   pressure_pa, the same z set at every time, bins as docs/sph.md defines them: the ring
+   particles' z range plus dx/2 at each end cut into round(extent / dx) equal bins. The
+   cylindrical layout's steel layers sit at (l + 1/2) h / n_z, n_z = round(h / dx) = 3, so the
+   bins are 3 of 3.111 mm from 0.083 mm, centred at z = 1.639, 4.750, 7.861 mm (on the cubic
+   lattice, the default until issue 13: 1.5, 4.5, 7.5 mm), p = 0 at t = 0, p < 1 % of P_CJ
    before the front is within 2 h (kernel support, h = 1.2 dx) of a bin's lower edge, and a peak
    of 0.5 .. 3 p_s(1) in every bin once the front has passed. Replayed with `bore/loading =
    table` it drives a ring outward (positive radial velocity at the end).
@@ -100,8 +103,12 @@ def main():
         failures.append(f"bore_pressure.csv header {header}")
     times = np.unique(rows[:, 0])
     z_bins = rows[rows[:, 0] == times[0], 1]
-    if not np.allclose(z_bins, [1.5e-3, 4.5e-3, 7.5e-3], rtol=0, atol=1e-9):
-        failures.append(f"bins at z = {z_bins}, expected 1.5, 4.5, 7.5 mm")
+    n_z = round(H / DX)
+    extent = H - H / n_z + DX  # layer centres from h / (2 n_z) to h - h / (2 n_z), plus dx
+    count = round(extent / DX)
+    expected = H / (2 * n_z) - 0.5 * DX + (np.arange(count) + 0.5) * extent / count
+    if not np.allclose(z_bins, expected, rtol=0, atol=1e-9):
+        failures.append(f"bins at z = {z_bins}, expected {expected}")
     if len(rows) != len(times) * len(z_bins) or not all(
             np.array_equal(rows[rows[:, 0] == t, 1], z_bins) for t in times):
         failures.append("bore_pressure.csv: not the same z set at every time")

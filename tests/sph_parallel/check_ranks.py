@@ -3,8 +3,14 @@
 
     check_ranks.py EXE SOURCE_DIR WORK_DIR ring|sod
 
-ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm to 40 us, where it has broken into
-      pieces, on 1 rank and on 2 ranks; the 2-rank run with "load imbalance limit = 1", which
+ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm with its charge extensions cut to 12 mm
+      (as tests/sph/check_restart.py) to 80 us, where it has broken into pieces (6 at 70 us),
+      on 1 rank and on 2 ranks. (With the full 45 / 32 mm extensions, the ring's default until
+      issue 13, the products in the long lower extension ran away at this coarse dx once the
+      charge had its exact mass: density to 0 within a few steps at 20-31 us, "invalid state",
+      in every layout and seed tried, before the ring broke; the 5 % light charge of the old
+      lattice stayed on the stable side to 40 us. Not seen at dx = 1.5 mm; docs/sph.md,
+      "Particle layouts".) The 2-rank run has "load imbalance limit = 1", which
       repartitions (Zoltan RCB with the neighbour-count weights) at every rebuild where the load
       is not exactly even, so repartitioning and migration are exercised. Independent value: the physics does not depend on the
       partition. Every per-particle sum runs over its neighbours in the canonical (global id)
@@ -89,7 +95,8 @@ def check_snapshots(one, two, n, failures):
 
 def ring(exe, source, work):
     case = source / "cases" / "ring_1x1.prm"
-    args = ("--dx", "3e-3", "--end-time", "40e-6")
+    args = ("--dx", "3e-3", "--end-time", "80e-6", "--set", "ring/charge extension left=12e-3",
+            "--set", "ring/charge extension right=12e-3")
     one, two = work / "ring_ranks1", work / "ring_ranks2"
     s1 = run(exe, case, one, *args, ranks=1)
     s2 = run(exe, case, two, *args, "--set", "load imbalance limit=1", ranks=2)
