@@ -115,14 +115,8 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   // (its cells tile the annulus), so each section's acceleration F / M is the real ring's and
   // the load needs no rescaling (before the layouts of issue 13 the cubic lattice's ring was
   // 3.3 % light at dx = 1.5 mm and the load was scaled by the mass ratio to hide it).
-  // Layout default: cubic (with exact masses) for now. On the cylindrical layers the 3 mm ring
-  // of tests/sph/check_ring_pressure.py gains 1.028 times the applied bore impulse in radial
-  // momentum in the first microseconds, against 0.948 on the cubic points (0.953 before the
-  // exact masses): 8 % more, unexplained (2026-12-17, docs/sph.md, "Particle layouts"). The
-  // fragment-predicting ring on its charge uses the layers; this SPH-FE comparison scene keeps
-  // the lattice until that is understood. `set layout = cylindrical` selects the layers.
   const std::vector<std::size_t> surface =
-      add_sites(s, layout_sites<3>(steel, read_layout(p, Layout::cubic), dx, 0), 0, Role::ring, id);
+      add_sites(s, layout_sites<3>(steel, read_layout(p), dx, 0), 0, Role::ring, id);
   if (surface.empty()) throw InputError("ring pressure: no particle on the bore (dx too large?)");
   Particles<3>& q = s.particles;
   double radius_sum = 0, surface_volume = 0;

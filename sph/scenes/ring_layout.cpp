@@ -131,7 +131,7 @@ double CylinderRegion::volume(int dim) const {
   return dim == 3 ? area * (z_faces.back() - z_faces.front()) : area;
 }
 
-LayoutChoice read_layout(const Parameters& p, Layout fallback) {
+LayoutChoice read_layout(const Parameters& p) {
   if (p.has("lattice jitter") || p.has("lattice jitter seed")) {
     throw InputError(
         "'lattice jitter' and 'lattice jitter seed' are now 'layout jitter' and 'layout seed' "
@@ -144,9 +144,7 @@ LayoutChoice read_layout(const Parameters& p, Layout fallback) {
   // light (issue 13). The ring-conforming layers with hashed phases have no such symmetry and
   // the exact mass; `cubic` (the study's lattice, each point with an equal share of the exact
   // volume) stays for comparison.
-  // The pressure-driven ring defaults to cubic (sph/scenes/cylinders.cpp says why).
-  const std::string name =
-      p.get_string("layout", fallback == Layout::cubic ? "cubic" : "cylindrical");
+  const std::string name = p.get_string("layout", "cylindrical");
   c.layout = select_by_name("layout", name, {"cubic", "cylindrical"}) == 0 ? Layout::cubic
                                                                            : Layout::cylindrical;
   // `layout jitter` (fraction of dx, default 0: the layers need none): each coordinate moved

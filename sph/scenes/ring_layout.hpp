@@ -38,9 +38,9 @@ struct LayoutChoice {
   std::uint64_t seed = 1;  ///< layer phases and jitter
 };
 
-/// Reads the layout entries of a ring case (`layout` defaults to `fallback`); an unknown
-/// `layout` stops with an InputError that lists the allowed names.
-LayoutChoice read_layout(const Parameters& parameters, Layout fallback = Layout::cylindrical);
+/// Reads the layout entries of a ring case; an unknown `layout` stops with an InputError that
+/// lists the allowed names.
+LayoutChoice read_layout(const Parameters& parameters);
 
 /// The part of a cylinder about the z axis that one material fills: inner_radius <= r <
 /// outer_radius (inner_radius 0: a full cylinder), in 3D between the first and the last of

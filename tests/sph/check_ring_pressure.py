@@ -10,9 +10,11 @@ Independent values:
    p_s(1) is computed here from the JWL constants (Comp B study set: rho0 = 1740, D = 8250,
    P_CJ = 29.2 GPa with the LLNL A, B, R1, R2, omega, E0; REFERENCE.md section 3). Without
    strength the ring's radial momentum then grows as the applied impulse
-   I(t) = p_s(1) 2 pi ri h (t - t_mid), t_mid the mean lighting time of the bore. Hoop forces
-   (pressure waves in the wall) and the bore widening (V > 1 lowers p) make the measured momentum
-   somewhat smaller: accept 0.80 .. 1.02 of I at t1 + 1 us.
+   I(t) = p_s(1) 2 pi ri h (t - t_mid), t_mid the mean lighting time of the bore. The bore
+   widening (V > 1 lowers p) makes the momentum smaller; the hoop stress, compressive in the
+   shocked wall, makes it larger (the ring's radial momentum balance). The FE model of the
+   exact ring under the same loading gives 1.042, 1.025, 1.009 at h = 1.5, 0.75, 0.5 mm
+   (docs/sph.md, "The pressure ring's momentum"): accept 0.90 .. 1.06 of I at t1 + 1 us.
 usage: check_ring_pressure.py EXE SOURCE_DIR WORK_DIR
 """
 import math
@@ -56,8 +58,8 @@ def main():
     print(f"p_s(1) = {p1 / 1e9:.3f} GPa; radial momentum {momentum:.3f} kg m/s, impulse "
           f"{impulse:.3f} kg m/s, ratio {ratio:.3f}; energy error {error:.4f}")
     failures = []
-    if not 0.80 <= ratio <= 1.02:
-        failures.append(f"momentum / impulse = {ratio:.3f} outside [0.80, 1.02]")
+    if not 0.90 <= ratio <= 1.06:
+        failures.append(f"momentum / impulse = {ratio:.3f} outside [0.90, 1.06]")
     if not error < 0.02:
         failures.append(f"energy error {error:.4f} >= 0.02")
     return finish(failures)

@@ -111,7 +111,7 @@ TEST(RingLayouts, CylindricalLayersKeepNoLatticeSymmetry) {
       [](const Vec<3>& x) { return Vec<3>(-x[0], x[1], x[2]); },  // mirror about the y axis
       [](const Vec<3>& x) { return Vec<3>(x[1], x[0], x[2]); }};  // mirror about y = x
   const Scene<3> cubic = scene3("ring pressure", 1.5e-3, "set layout = cubic\n");
-  const Scene<3> layers = scene3("ring pressure", 1.5e-3, "set layout = cylindrical\n");
+  const Scene<3> layers = scene3("ring pressure", 1.5e-3);
   for (const auto& map : maps) {
     EXPECT_DOUBLE_EQ(symmetric_fraction(cubic.particles, 1.5e-3, map), 1.0);
     // A layer maps onto itself only when its phase happens to be within ~1 % of a symmetric
@@ -121,7 +121,7 @@ TEST(RingLayouts, CylindricalLayersKeepNoLatticeSymmetry) {
 }
 
 TEST(RingLayouts, CylindricalLayersConformToTheRing) {
-  const Scene<3> s = scene3("ring pressure", 1.5e-3, "set layout = cylindrical\n");
+  const Scene<3> s = scene3("ring pressure", 1.5e-3);
   const Particles<3>& p = s.particles;
   // round(9.55 / 1.5) = 6 radial layers of 1.5917 mm, round(9.5 / 1.5) = 6 axial of 1.5833 mm.
   std::set<long> radii, heights;
