@@ -6,6 +6,8 @@
 #include <iostream>
 #include <map>
 
+#include "run_support/ring_dimensions.hpp"
+
 namespace ringfrag::fem {
 namespace {
 
@@ -45,6 +47,15 @@ Scene start_scene(const Parameters& p, const std::string& name, double default_e
   s.snapshot_interval = p.get_double_in("snapshot interval", s.end_time / 4, 1e-12, 1e3);
   s.settings = read_settings(fem);
   s.material = make_material(Scope(p, "steel"));
+  return s;
+}
+
+Scene start_plane_strain_slice(const Parameters& p, const std::string& name,
+                               double default_end_time) {
+  Scene s = start_scene(p, name, default_end_time);
+  const RingDimensions d = read_ring_dimensions(p);
+  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, s.element_size, s.element_size);
+  s.settings.plane_strain = true;
   return s;
 }
 

@@ -41,4 +41,9 @@ bool register_scene(const std::string& name, SceneBuilder build);
 /// history and snapshot intervals, FE numerics and steel: what every builder starts from.
 Scene start_scene(const Parameters& parameters, const std::string& name, double default_end_time);
 
+/// start_scene with the mesh of a one-element-thick slice of the ring (`ring/...`), every node's
+/// axial displacement held: a long ring in plane strain.
+Scene start_plane_strain_slice(const Parameters& parameters, const std::string& name,
+                               double default_end_time);
+
 }  // namespace ringfrag::fem

@@ -45,9 +45,7 @@ class HistoryOutput : public Output<dim> {
     a.io(first_);
     a.io(max_energy_drift_);
     a.io(reference_energy_);
-    std::string text = file_.contents();
-    a.io(text);
-    if (a.is_loading()) file_.stream() << text;
+    file_.transfer(a);
   }
 
  private:
@@ -123,11 +121,7 @@ class FragmentOutput : public Output<dim> {
     summary.number("ring_mass_kg", f.ring_mass);
     summary.number("dust_mass_kg", f.dust_mass);
   }
-  void transfer(Archive& a) override {
-    std::string text = count_.contents();
-    a.io(text);
-    if (a.is_loading()) count_.stream() << text;
-  }
+  void transfer(Archive& a) override { count_.transfer(a); }
 
  private:
   static double largest(const FragmentList<dim>& f) {

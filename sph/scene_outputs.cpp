@@ -29,11 +29,7 @@ class BorePressureOutput : public Output<3> {
   void finish(const Simulation<3>&, const FragmentList<3>&, RunStatus, JsonObject&) override {
     file_.commit();
   }
-  void transfer(Archive& a) override {
-    std::string text = file_.contents();
-    a.io(text);
-    if (a.is_loading()) file_.stream() << text;
-  }
+  void transfer(Archive& a) override { file_.transfer(a); }
 
  private:
   BoreBins bins_;

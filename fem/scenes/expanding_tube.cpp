@@ -7,16 +7,12 @@
 // with the *current* radii, tied by volume conservation: b^2 - a^2 = b0^2 - a0^2 (Hill 1950,
 // ch. V). tests/fem/check_expanding_tube.py compares the two up to a bore strain of 100 %.
 #include "fem/scenes.hpp"
-#include "run_support/ring_dimensions.hpp"
 
 namespace ringfrag::fem {
 namespace {
 
 Scene expanding_tube(const Parameters& p) {
-  Scene s = start_scene(p, "expanding tube", 1000e-6);
-  const RingDimensions d = read_ring_dimensions(p);
-  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, s.element_size, s.element_size);
-  s.settings.plane_strain = true;
+  Scene s = start_plane_strain_slice(p, "expanding tube", 1000e-6);
   const Scope tube(p, "tube");
   // 20 m/s keeps the wall's inertia below 1 % of the pressure (rho v^2 / r ~ 0.2 MPa m over a
   // 10 mm wall against 140-410 MPa) and the run short (the bore doubles in about 950 us).

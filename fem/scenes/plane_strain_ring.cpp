@@ -3,16 +3,12 @@
 #include <algorithm>
 
 #include "fem/scenes.hpp"
-#include "run_support/ring_dimensions.hpp"
 
 namespace ringfrag::fem {
 namespace {
 
 Scene plane_strain_ring(const Parameters& p) {
-  Scene s = start_scene(p, "plane strain ring", 400e-6);
-  const RingDimensions d = read_ring_dimensions(p);
-  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, s.element_size, s.element_size);
-  s.settings.plane_strain = true;
+  Scene s = start_plane_strain_slice(p, "plane strain ring", 400e-6);
   const Scope ramp(p, "ramp");
   const double pressure =
       ramp.get({"pressure", 100e6, 0, 1e11, "Pa", "bore pressure at the end of the ramp"});

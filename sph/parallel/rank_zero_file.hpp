@@ -8,6 +8,7 @@
 #include <string>
 
 #include "run_support/atomic_file.hpp"
+#include "run_support/checkpoint_archive.hpp"
 #include "sph/parallel/ranks.hpp"
 
 namespace ringfrag::sph {
@@ -23,6 +24,12 @@ class RankZeroFile {
   }
   /// What has been written so far (empty on the other ranks).
   std::string contents() { return file_ ? file_->contents() : std::string(); }
+  /// Saves the text written so far into a checkpoint, or appends the saved text on loading.
+  void transfer(Archive& a) {
+    std::string text = contents();
+    a.io(text);
+    if (a.is_loading()) stream() << text;
+  }
 
  private:
   std::optional<AtomicFile> file_;
