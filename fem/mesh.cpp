@@ -81,7 +81,7 @@ int cells_along(double extent, double size, int at_least) {
 
 }  // namespace
 
-MeshData ring_mesh(double ri, double ro, double height, double h) {
+MeshData ring_mesh(double ri, double ro, double height, double h, int elements_around) {
   if (h > ro - ri) {
     std::ostringstream message;
     message << "the element size h = " << h << " m is larger than the ring's wall (outer - inner "
@@ -90,7 +90,7 @@ MeshData ring_mesh(double ri, double ro, double height, double h) {
   }
   require_element_memory(kPi * (ro * ro - ri * ri) * std::max(height, h), h);
   const int n_r = cells_along(ro - ri, h, 1);
-  const int n_theta = cells_along(kPi * (ri + ro), h, 12);
+  const int n_theta = elements_around > 0 ? elements_around : cells_along(kPi * (ri + ro), h, 12);
   const int n_z = cells_along(height, h, 1);
   BlockMesher mesher;
   // Parameters (theta, r, z): cells are ordered by angle first (sectors per rank).

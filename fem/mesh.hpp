@@ -25,7 +25,11 @@ struct MeshData {
 /// Ring (annulus) ri <= r <= ro, 0 <= z <= height, with about `element_size` edges: n_r =
 /// round((ro - ri) / h), n_theta = round(2 pi r_mid / h) (at least 12), n_z = round(height / h)
 /// (at least 1). The cells are ordered by angle first, so a partition is a set of sectors.
-MeshData ring_mesh(double inner_radius, double outer_radius, double height, double element_size);
+/// `elements_around` > 0 sets the number of elements around the ring (elements longer in the
+/// hoop direction: for axisymmetric loads, where nothing varies around); 0: about the mean
+/// circumference over element_size.
+MeshData ring_mesh(double inner_radius, double outer_radius, double height, double element_size,
+                   int elements_around = 0);
 
 /// Solid cylinder of radius R along z, 0 <= z <= length (the Taylor bar): an O-grid, a square
 /// core of side R (n_core cells a side) and 4 blocks to the circle, n_z layers.

@@ -160,17 +160,20 @@ ExplicitModel::Element ExplicitModel::create_element(
   if (g.inverted) throw std::runtime_error("fem: an element of the initial mesh is inverted");
   const double rho0 = material_.reference_density();
   e.mass = rho0 * g.volume;
+  e.node_mass.fill(0.0);
+  e.initial_centre = centroid(x);
   for (int q = 0; q < kPoints; ++q) {
     // Lumped masses: the row sums of the consistent mass matrix (8-point rule) either way; a
     // one-point element's single point carries the element's mass.
-    for (int v = 0; v < kNodes; ++v) {
-      for (int d = 0; d < 3; ++d)
-        mass_.local_element(e.dofs[3 * v + d]) += shape_value(q, v) * rho0 * g.volume_weight[q];
-    }
+    for (int v = 0; v < kNodes; ++v)
+      e.node_mass[v] += shape_value(q, v) * rho0 * g.volume_weight[q];
     e.point_mass[q] = points_ == 1 ? (q == 0 ? e.mass : 0.0) : rho0 * g.volume_weight[q];
     e.state[q] = material_.initial_state(8ull * cell->index() + q);
     e.energy[q] = material_.initial_specific_internal_energy();
     e.stress[q].setZero();
+  }
+  for (int v = 0; v < kNodes; ++v) {
+    for (int d = 0; d < 3; ++d) mass_.local_element(e.dofs[3 * v + d]) += e.node_mass[v];
   }
   for (const unsigned f : cell->face_indices()) {
     if (!cell->face(f)->at_boundary()) continue;
@@ -377,6 +380,7 @@ double ExplicitModel::update_element(Element& e, double dt) {
   }
   apply_bore_pressure(e, x);
   if (end_pressure_) apply_end_pressure(e, x);
+  if (body_acceleration_) apply_body_acceleration(e, x);
   // Critical step of the element with bulk viscosity (LS-DYNA theory manual, solids):
   // dt = l / (Q + sqrt(Q^2 + c^2)), Q = Q1 c + Q2 l |tr D| in compression.
   const double c = e.sound_speed;
@@ -469,6 +473,14 @@ void ExplicitModel::apply_end_pressure(const Element& e, const NodeVectors& x) {
       for (int a : face_nodes(f))
         external_force_.local_element(e.dofs[3 * a + 2]) += 0.25 * (end == 0 ? force : -force);
     }
+  }
+}
+
+void ExplicitModel::apply_body_acceleration(const Element& e, const NodeVectors& x) {
+  for (int a = 0; a < kNodes; ++a) {
+    const Vector3 g = body_acceleration_(time_, e.initial_centre, x[a]);
+    for (int d = 0; d < 3; ++d)
+      external_force_.local_element(e.dofs[3 * a + d]) += e.node_mass[a] * g[d];
   }
 }
 

@@ -73,6 +73,11 @@ using SurfacePressure =
 /// r [m], on the lower (z = 0, upper = false) or the upper end of the initial ring.
 using EndPressure = std::function<double(double time, double radius, bool upper)>;
 
+/// A specific force [m/s^2] on the material, as a function of time, the initial centre of the
+/// element and the current position of the node it acts on (the recorded ring load).
+using BodyAcceleration =
+    std::function<Vector3(double time, const Vector3& initial_centre, const Vector3& x)>;
+
 /// Global (all-rank) measures of the ring at one instant; columns of history.csv.
 struct RingMeasures {
   /// The columns both solvers write (run_support/ring_history.hpp), over the non-eroded mesh;
@@ -146,6 +151,9 @@ class ExplicitModel {
   /// each face's current axial projection (the products' load recorded by the SPH ring on its
   /// charge, docs/fem.md "Loading (c)").
   void set_end_pressure(EndPressure end_pressure) { end_pressure_ = std::move(end_pressure); }
+  /// Each node of a live element receives its share of the element's mass (the lumped row sum)
+  /// times g, in addition to the surface loads.
+  void set_body_acceleration(BodyAcceleration g) { body_acceleration_ = std::move(g); }
 
   /// Saves or restores this rank's state (fem/checkpoint.cpp; no communication). After
   /// restoring, every rank calls finish_restore() (the ghost values; collective).
@@ -196,6 +204,8 @@ class ExplicitModel {
   SurfacePressure bore_pressure_;
   EndPressure end_pressure_;  ///< none: free end faces
   void apply_end_pressure(const Element& e, const NodeVectors& x);
+  BodyAcceleration body_acceleration_;  ///< none: no body load
+  void apply_body_acceleration(const Element& e, const NodeVectors& x);
 
   dealii::parallel::distributed::Triangulation<3> triangulation_;
   dealii::FESystem<3> fe_;
@@ -216,6 +226,8 @@ class ExplicitModel {
     unsigned int cell_index;                 ///< coarse cell number (seeds, messages)
     double mass;                             ///< rho0 V0 [kg]
     std::array<double, kPoints> point_mass;  ///< rho0 w_q det J0_q [kg]
+    std::array<double, kNodes> node_mass;  ///< the element's share of each node's lumped mass [kg]
+    Vector3 initial_centre;                ///< centroid of the initial nodes [m]
     std::array<MaterialState, kPoints> state;
     std::array<Tensor3, kPoints> stress;        ///< Cauchy stress incl. bulk viscosity [Pa]
     std::array<double, kPoints> energy;         ///< specific internal energy [J/kg]

@@ -29,7 +29,7 @@ class Parameters;
 /// 2: SPH profile with particle-steps; 3: the drivers store their outputs one by one;
 /// 4: MaterialState holds the damage model's variables (damage_variables, two doubles) where it
 /// held the DRf onset work (one double).
-constexpr std::uint32_t kCheckpointFormat = 6;
+constexpr std::uint32_t kCheckpointFormat = 7;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {

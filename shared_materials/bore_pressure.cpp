@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "shared_materials/bore_pressure_table.hpp"
+#include "shared_materials/ring_load_table.hpp"
 
 namespace ringfrag {
 
@@ -46,6 +47,12 @@ double BorePressure::pressure(double time, double z, double current_radius) cons
 
 namespace {
 
+/// No pressure on the bore: the recorded load acts on the ring's material instead.
+class NoBorePressure : public BoreLoading {
+ public:
+  double pressure(double, double, double) const override { return 0.0; }
+};
+
 /// The file named by `scope/entry`: absolute, or relative to the case file's folder, so that a
 /// case and its tables move together.
 std::string table_path(const Scope& scope, const std::string& entry) {
@@ -62,11 +69,13 @@ std::string table_path(const Scope& scope, const std::string& entry) {
 
 std::unique_ptr<BoreLoading> make_bore_pressure(const Scope& scope, double default_radius,
                                                 double default_initiation_z) {
-  const std::string loading = scope.get_string("loading", "analytic");
-  if (select_by_name(scope.path("loading"), loading, {"analytic", "table"}) == 0) {
+  const int loading = select_by_name(scope.path("loading"), scope.get_string("loading", "analytic"),
+                                     {"analytic", "table", "recorded load"});
+  if (loading == 0) {
     return std::make_unique<BorePressure>(
         BorePressure::from_parameters(scope, default_radius, default_initiation_z));
   }
+  if (loading == 2) return std::make_unique<NoBorePressure>();  // make_recorded_load's field
   if (!scope.has("table file")) {
     throw InputError("'" + scope.path("table file") + "' is needed with '" + scope.path("loading") +
                      " = table' (a CSV 'time_s,z_m,pressure_pa', such as "
@@ -74,6 +83,17 @@ std::unique_ptr<BoreLoading> make_bore_pressure(const Scope& scope, double defau
   }
   return std::make_unique<TabulatedBorePressure>(
       TabulatedBorePressure::from_file(table_path(scope, "table file")));
+}
+
+std::shared_ptr<const RecordedRingLoad> make_recorded_load(const Scope& scope) {
+  if (scope.get_string("loading", "analytic") != "recorded load") return nullptr;
+  if (!scope.has("load file")) {
+    throw InputError("'" + scope.path("load file") + "' is needed with '" + scope.path("loading") +
+                     " = recorded load' (a CSV 'time_s,r0_m,z0_m,radial_m_s2,axial_m_s2', such "
+                     "as the ring_load.csv of an SPH 'ring' run)");
+  }
+  return std::make_shared<RecordedRingLoad>(
+      RecordedRingLoad::from_file(table_path(scope, "load file")));
 }
 
 EndLoading make_end_pressure(const Scope& scope) {

@@ -3,10 +3,13 @@
 // chosen in the case file by make_bore_pressure():
 //
 //     subsection bore
-//       set loading = analytic       # analytic (default) | table
+//       set loading = analytic       # analytic (default) | table | recorded load
 //       set table file = bore_pressure.csv   # with "table": relative to the case file's folder
+//       set load file = ring_load.csv        # with "recorded load" (ring_load_table.hpp)
 //     end
 //
+// With "recorded load" the bore carries no pressure (make_bore_pressure gives 0): the recorded
+// field acts on the ring's material instead (make_recorded_load, ring_load_table.hpp).
 // (a) "analytic", BorePressure below. (b) "table", TabulatedBorePressure
 // (bore_pressure_table.hpp): p(t, z) read from a CSV file, for example the bore_pressure.csv
 // that the SPH "ring" scene (explosive modelled) records.
@@ -44,7 +47,8 @@ class BoreLoading {
 ///   table     TabulatedBorePressure::from_file(`scope/table file`): an absolute path, or one
 ///             relative to the folder of the case file (scope.parameters().origin(); the current
 ///             folder when the parameters did not come from a file). The analytic entries are
-///             then not read (a solver reports them as unused).
+///             then not read (a solver reports them as unused);
+///   recorded load  0 on the bore (the scenes apply make_recorded_load's field instead).
 /// Throws InputError for an unknown name, a missing `table file` or a malformed table.
 std::unique_ptr<BoreLoading> make_bore_pressure(const Scope& scope, double default_radius,
                                                 double default_initiation_z);

@@ -7,37 +7,12 @@
 #include <sstream>
 
 #include "shared_materials/parameters.hpp"
+#include "shared_materials/table_text.hpp"
 
 namespace ringfrag {
-namespace {
-
-/// The line without its white space (spaces, tabs, a Windows line end): "0, 1e-3" is "0,1e-3".
-std::string without_spaces(std::string line) {
-  line.erase(std::remove_if(line.begin(), line.end(),
-                            [](unsigned char c) { return std::isspace(c) != 0; }),
-             line.end());
-  return line;
-}
-
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.push_back("");
-  return fields;
-}
-
-/// Index i with x[i] <= value < x[i + 1] (x sorted, value inside [x.front(), x.back()]) and the
-/// weight of x[i + 1]; one point: (0, 0).
-std::pair<std::size_t, double> bracket(const std::vector<double>& x, double value) {
-  if (x.size() == 1) return {0, 0.0};
-  std::size_t i = std::upper_bound(x.begin(), x.end(), value) - x.begin();
-  i = std::min(std::max<std::size_t>(i, 1), x.size() - 1) - 1;
-  return {i, (value - x[i]) / (x[i + 1] - x[i])};
-}
-
-}  // namespace
+using table_text::bracket;
+using table_text::split_commas;
+using table_text::without_spaces;
 
 TabulatedBorePressure::TabulatedBorePressure(std::vector<double> times, std::vector<double> z,
                                              std::vector<double> pressure)

@@ -205,6 +205,43 @@ std::array<std::vector<double>, 2> end_load_profiles(const Particles<3>& p,
   return pressure;
 }
 
+int SectionCells::cell(const Vec<3>& x0) const {
+  const int i = clamped_bin(std::hypot(x0[0], x0[1]), r_lower, r_width, n_r);
+  return i * n_z + clamped_bin(x0[2], z_lower, z_width, n_z);
+}
+
+SectionCells section_cells(double inner_radius, double outer_radius, double height, double dx) {
+  SectionCells cells;
+  cells.n_r = std::max(1, static_cast<int>(std::lround((outer_radius - inner_radius) / dx)));
+  cells.n_z = std::max(1, static_cast<int>(std::lround(height / dx)));
+  cells.r_lower = inner_radius;
+  cells.r_width = (outer_radius - inner_radius) / cells.n_r;
+  cells.z_width = height / cells.n_z;
+  return cells;
+}
+
+std::vector<double> ring_load_profile(const Particles<3>& p, const std::vector<Vec<3>>& force,
+                                      const SectionCells& cells) {
+  const int n = cells.count();
+  std::vector<double> sums(3 * n, 0.0);  // radial force, axial force, mass per cell
+  for (std::size_t a = 0; a < p.n_real; ++a) {
+    if (!p.active[a] || p.role[a] != Role::ring) continue;
+    const int c = cells.cell(p.initial_position[a]);
+    const double r = std::hypot(p.position[a][0], p.position[a][1]);
+    sums[3 * c] += (force[a][0] * p.position[a][0] + force[a][1] * p.position[a][1]) / r;
+    sums[3 * c + 1] += force[a][2];
+    sums[3 * c + 2] += p.mass[a];
+  }
+  Ranks::world().sum(sums.data(), 3 * n);
+  std::vector<double> load(2 * n, 0.0);
+  for (int c = 0; c < n; ++c) {
+    if (!(sums[3 * c + 2] > 0)) continue;
+    load[2 * c] = sums[3 * c] / sums[3 * c + 2];
+    load[2 * c + 1] = sums[3 * c + 1] / sums[3 * c + 2];
+  }
+  return load;
+}
+
 std::string pressure_table_header(const std::string& coordinate) {
   return "time_s," + coordinate + ",pressure_pa";
 }

@@ -75,6 +75,26 @@ std::array<std::vector<double>, 2> end_load_profiles(const Particles<3>& p,
                                                      const std::vector<Vec<3>>& force,
                                                      const EndBins& bins);
 
+/// The cells of ring_load.csv: the ring's initial section [inner, outer radius] x [0, height]
+/// (the ring stands on z = 0) in n_r x n_z cells of about dx, the cylindrical layout's layers.
+struct SectionCells {
+  double r_lower = 0, r_width = 0, z_lower = 0, z_width = 0;  ///< [m]
+  int n_r = 0, n_z = 0;
+  int count() const { return n_r * n_z; }
+  /// The cell of the material that started at x0 (r-major: r index * n_z + z index), clamped.
+  int cell(const Vec<3>& x0) const;
+  double r_centre(int c) const { return r_lower + (c / n_z + 0.5) * r_width; }
+  double z_centre(int c) const { return z_lower + (c % n_z + 0.5) * z_width; }
+};
+SectionCells section_cells(double inner_radius, double outer_radius, double height, double dx);
+
+/// The products' load on the ring as a specific force per cell of the initial section
+/// (shared_materials/ring_load_table.hpp): for each cell, the sum of `force` on the active ring
+/// particles that started in it, radial (along each particle's current radius) and axial, over
+/// their mass [m/s^2]; (radial, axial) per cell. A cell without particles gets 0.
+std::vector<double> ring_load_profile(const Particles<3>& p, const std::vector<Vec<3>>& force,
+                                      const SectionCells& cells);
+
 /// "time_s,COORDINATE,pressure_pa" (COORDINATE z_m for the bore, r_m for the end faces), and the
 /// rows of one instant in that format (one per coordinate value, increasing): what
 /// shared_materials' TabulatedBorePressure reads.

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 #include <numeric>
+#include <sstream>
 
 #include "run_support/ring_dimensions.hpp"
 #include "run_support/tracers.hpp"
@@ -14,30 +15,37 @@
 namespace ringfrag::sph {
 namespace {
 
-/// One recorded pressure table (diagnostics.hpp): its coordinate values, the integral of the
-/// pressure over time since the current history interval began, and its file.
+/// One recorded table (diagnostics.hpp): the integral over time of its values since the current
+/// history interval began, and its file; `lines` writes one instant's rows.
 class RecordedTable {
  public:
-  RecordedTable(const Ranks& ranks, const std::filesystem::path& path, const std::string& name,
-                std::vector<double> coordinate)
-      : name_(name),
-        coordinate_(std::move(coordinate)),
-        impulse_(coordinate_.size(), 0.0),
+  using Lines = std::function<std::string(double time, const std::vector<double>& values)>;
+  RecordedTable(const Ranks& ranks, const std::filesystem::path& path, std::string header,
+                std::size_t n_values, Lines lines)
+      : header_(std::move(header)),
+        lines_(std::move(lines)),
+        impulse_(n_values, 0.0),
         file_(ranks, path) {}
+  /// A pressure table "time_s,COORDINATE,pressure_pa" at the given coordinate values.
+  static RecordedTable pressure(const Ranks& ranks, const std::filesystem::path& path,
+                                const std::string& name, std::vector<double> coordinate) {
+    const std::size_t n = coordinate.size();
+    return RecordedTable(ranks, path, pressure_table_header(name), n,
+                         [coordinate](double t, const std::vector<double>& values) {
+                           return pressure_table_lines(t, coordinate, values);
+                         });
+  }
   /// The header and the first row, at the start: 0 (nothing applied yet). (A restart restores
   /// the text written so far instead.)
-  void start(double time) {
-    file_.stream() << pressure_table_header(name_) << '\n'
-                   << pressure_table_lines(time, coordinate_, impulse_);
-  }
-  void add(const std::vector<double>& pressure, double dt) {
-    for (std::size_t k = 0; k < impulse_.size(); ++k) impulse_[k] += pressure[k] * dt;
+  void start(double time) { file_.stream() << header_ << '\n' << lines_(time, impulse_); }
+  void add(const std::vector<double>& values, double dt) {
+    for (std::size_t k = 0; k < impulse_.size(); ++k) impulse_[k] += values[k] * dt;
   }
   /// The interval's mean, written at its middle; starts the next interval.
   void write_mean(double interval_start, double interval) {
     std::vector<double> mean(impulse_.size());
     for (std::size_t k = 0; k < mean.size(); ++k) mean[k] = impulse_[k] / interval;
-    file_.stream() << pressure_table_lines(interval_start + 0.5 * interval, coordinate_, mean);
+    file_.stream() << lines_(interval_start + 0.5 * interval, mean);
     std::fill(impulse_.begin(), impulse_.end(), 0.0);
   }
   void commit() { file_.commit(); }
@@ -47,11 +55,26 @@ class RecordedTable {
   }
 
  private:
-  std::string name_;  ///< the coordinate's column name
-  std::vector<double> coordinate_;
-  std::vector<double> impulse_;  ///< per coordinate value [Pa s]
+  std::string header_;
+  Lines lines_;
+  std::vector<double> impulse_;  ///< per value [unit s]
   RankZeroFile file_;
 };
+
+/// ring_load.csv (shared_materials/ring_load_table.hpp): one row per cell of the initial section.
+RecordedTable ring_load_table(const Ranks& ranks, const std::filesystem::path& path,
+                              const SectionCells& cells) {
+  return RecordedTable(ranks, path, "time_s,r0_m,z0_m,radial_m_s2,axial_m_s2", 2 * cells.count(),
+                       [cells](double t, const std::vector<double>& values) {
+                         std::ostringstream out;
+                         out.precision(10);
+                         for (int c = 0; c < cells.count(); ++c) {
+                           out << t << ',' << cells.r_centre(c) << ',' << cells.z_centre(c) << ','
+                               << values[2 * c] << ',' << values[2 * c + 1] << '\n';
+                         }
+                         return out.str();
+                       });
+}
 
 std::vector<double> centres(int count, const std::function<double(int)>& centre) {
   std::vector<double> values(count);
@@ -60,7 +83,8 @@ std::vector<double> centres(int count, const std::function<double(int)>& centre)
 }
 
 /// The products' load on the ring (diagnostics.hpp): bore_pressure.csv, p(t, z) on the bore,
-/// and end_pressure_lower.csv / end_pressure_upper.csv, p(t, r) on the end faces, each as its
+/// end_pressure_lower.csv / end_pressure_upper.csv, p(t, r) on the end faces, and
+/// ring_load.csv, the specific force per cell of the initial section, each as its
 /// mean over every history interval written at the interval's middle, so that a table's
 /// piecewise-linear replay carries the recorded impulse whatever the interval (instantaneous
 /// samples every 0.25 us missed the spiky early load: the replayed ring ran 1-2 % ahead). The
@@ -72,15 +96,21 @@ class BorePressureOutput : public Output<3> {
         bins_(bore_bins(c.simulation.particles(), c.particle_spacing)),
         end_bins_(end_bins(bins_, dimensions_.inner_radius, dimensions_.outer_radius,
                            c.particle_spacing)),
-        bore_(c.ranks, c.directory / "bore_pressure.csv", "z_m",
-              centres(bins_.count, [this](int k) { return bins_.centre(k); })),
-        lower_(c.ranks, c.directory / "end_pressure_lower.csv", "r_m",
-               centres(end_bins_.count, [this](int k) { return end_bins_.centre(k); })),
-        upper_(c.ranks, c.directory / "end_pressure_upper.csv", "r_m",
-               centres(end_bins_.count, [this](int k) { return end_bins_.centre(k); })) {}
+        cells_(section_cells(dimensions_.inner_radius, dimensions_.outer_radius, dimensions_.height,
+                             c.particle_spacing)),
+        bore_(RecordedTable::pressure(
+            c.ranks, c.directory / "bore_pressure.csv", "z_m",
+            centres(bins_.count, [this](int k) { return bins_.centre(k); }))),
+        lower_(RecordedTable::pressure(
+            c.ranks, c.directory / "end_pressure_lower.csv", "r_m",
+            centres(end_bins_.count, [this](int k) { return end_bins_.centre(k); }))),
+        upper_(RecordedTable::pressure(
+            c.ranks, c.directory / "end_pressure_upper.csv", "r_m",
+            centres(end_bins_.count, [this](int k) { return end_bins_.centre(k); }))),
+        ring_load_(ring_load_table(c.ranks, c.directory / "ring_load.csv", cells_)) {}
 
   void start(const Simulation<3>& sim) override {
-    for (RecordedTable* t : {&bore_, &lower_, &upper_}) t->start(sim.time());
+    for (RecordedTable* t : {&bore_, &lower_, &upper_, &ring_load_}) t->start(sim.time());
     interval_start_ = last_time_ = sim.time();
   }
   void after_step(const Simulation<3>& sim) override {
@@ -91,28 +121,31 @@ class BorePressureOutput : public Output<3> {
     const std::array<std::vector<double>, 2> ends = end_load_profiles(p, force, end_bins_);
     lower_.add(ends[0], dt);
     upper_.add(ends[1], dt);
+    ring_load_.add(ring_load_profile(p, force, cells_), dt);
     last_time_ = sim.time();
   }
   void at_history_time(const Simulation<3>& sim) override {
     const double interval = sim.time() - interval_start_;
     if (!(interval > 0)) return;
-    for (RecordedTable* t : {&bore_, &lower_, &upper_}) t->write_mean(interval_start_, interval);
+    for (RecordedTable* t : {&bore_, &lower_, &upper_, &ring_load_})
+      t->write_mean(interval_start_, interval);
     interval_start_ = sim.time();
   }
   void finish(const Simulation<3>&, const FragmentList<3>&, RunStatus, JsonObject&) override {
-    for (RecordedTable* t : {&bore_, &lower_, &upper_}) t->commit();
+    for (RecordedTable* t : {&bore_, &lower_, &upper_, &ring_load_}) t->commit();
   }
   void transfer(Archive& a) override {
     a.io(interval_start_);
     a.io(last_time_);
-    for (RecordedTable* t : {&bore_, &lower_, &upper_}) t->transfer(a);
+    for (RecordedTable* t : {&bore_, &lower_, &upper_, &ring_load_}) t->transfer(a);
   }
 
  private:
   ringfrag::RingDimensions dimensions_;
   BoreBins bins_;
   EndBins end_bins_;
-  RecordedTable bore_, lower_, upper_;
+  SectionCells cells_;
+  RecordedTable bore_, lower_, upper_, ring_load_;
   double interval_start_ = 0, last_time_ = 0;  ///< [s]
 };
 

@@ -162,6 +162,7 @@ void Simulation<dim>::step(double dt) {
   start = Clock::now();
   compute_forces();  // 7.
   apply_surface_pressure();
+  apply_body_acceleration();
   profile_.pair_loops += seconds_since(start);
 
   start = Clock::now();
@@ -169,18 +170,7 @@ void Simulation<dim>::step(double dt) {
   for (std::size_t a = 0; a < p_.n_real; ++a) {  // (n_real changes when particles migrate)
     if (p_.active[a] && !p_.fixed[a]) p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 8.
   }
-  // Work of the surface pressure over the step, with the mid-step velocity (trapezoidal force).
-  if (boundaries_.surface_pressure) {
-    double work = 0;
-    for (std::size_t a = 0; a < p_.n_real; ++a) {
-      if (p_.active[a] && p_.surface_area[a] > 0) {
-        const double force =
-            boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a];
-        work += -force * p_.surface_normal[a].dot(p_.velocity[a]) * dt;
-      }
-    }
-    external_work_ += work;
-  }
+  external_work_ += external_power_work(dt);
   ++steps_;
   check_state();
   profile_.other += seconds_since(start);
@@ -630,6 +620,36 @@ void Simulation<dim>::apply_surface_pressure() {
     const double force = boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a];
     p_.acceleration[a] -= (force / p_.mass[a]) * p_.surface_normal[a];  // pushes against n
   }
+}
+
+template <int dim>
+void Simulation<dim>::apply_body_acceleration() {
+  if (!boundaries_.body_acceleration) return;
+  for (std::size_t a = 0; a < p_.n_real; ++a) {
+    if (p_.active[a])
+      p_.acceleration[a] +=
+          boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
+  }
+}
+
+template <int dim>
+double Simulation<dim>::external_power_work(double dt) const {
+  // The work of the loads over the step, with the mid-step velocity (trapezoidal force).
+  double work = 0;
+  if (!boundaries_.surface_pressure && !boundaries_.body_acceleration) return work;
+  for (std::size_t a = 0; a < p_.n_real; ++a) {
+    if (!p_.active[a]) continue;
+    if (boundaries_.surface_pressure && p_.surface_area[a] > 0) {
+      const double force = boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a];
+      work += -force * p_.surface_normal[a].dot(p_.velocity[a]) * dt;
+    }
+    if (boundaries_.body_acceleration) {
+      const Vec<dim> g =
+          boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
+      work += p_.mass[a] * g.dot(p_.velocity[a]) * dt;
+    }
+  }
+  return work;
 }
 
 template <int dim>

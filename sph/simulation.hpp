@@ -76,6 +76,10 @@ struct Boundaries {
   Vec<dim> domain_upper = Vec<dim>::Constant(INFINITY);
   /// Pressure [Pa] on particles with surface_area > 0, as a function of time and position.
   std::function<double(double, const Vec<dim>&)> surface_pressure;
+  /// Specific force [m/s^2] on every active particle as a function of time, its initial and its
+  /// current position (the recorded ring load, shared_materials/ring_load_table.hpp); none by
+  /// default.
+  std::function<Vec<dim>(double, const Vec<dim>&, const Vec<dim>&)> body_acceleration;
 };
 
 /// The `interface gradient correction` of SimulationSettings.
@@ -246,6 +250,9 @@ class Simulation {
   /// with that step's seam output, before a's stress is overwritten.
   void record_failure(std::size_t a, const StressUpdate& update);
   void apply_surface_pressure();
+  void apply_body_acceleration();
+  /// The work over the step dt of the surface pressure and the body acceleration [J].
+  double external_power_work(double dt) const;
   /// Periodic wrap of the positions; particles outside the domain box are removed.
   void wrap_and_remove_escaped();
   void check_state() const;

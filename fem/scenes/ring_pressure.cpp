@@ -6,6 +6,7 @@
 #include "fem/scenes.hpp"
 #include "run_support/ring_dimensions.hpp"
 #include "shared_materials/bore_pressure.hpp"
+#include "shared_materials/ring_load_table.hpp"
 
 namespace ringfrag::fem {
 namespace {
@@ -13,7 +14,11 @@ namespace {
 Scene ring_pressure(const Parameters& p) {
   Scene s = start_scene(p, "ring pressure", 30e-6);
   const RingDimensions d = read_ring_dimensions(p);
-  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, d.height, s.element_size);
+  // Elements around the ring: 0 = the mean circumference over h. Fewer (longer in the hoop
+  // direction) refine the axisymmetric (r, z) section at a fraction of the cost: the mesh
+  // convergence study of docs/fem.md ("Inversions").
+  const int around = static_cast<int>(p.get_integer("fem/elements around", 0, 0, 100000));
+  s.mesh = ring_mesh(d.inner_radius, d.outer_radius, d.height, s.element_size, around);
   s.tracer_ring = d;
   // The ring stands on z = 0 and the initiation point lies `charge extension left` below it,
   // as in the SPH scene. V = (r / r_face0)^2 for each bore face: the ratio of its current to
@@ -27,6 +32,20 @@ Scene ring_pressure(const Parameters& p) {
   };
   // The end faces' load recorded with the charge (`bore/end loading = table`), or free ends.
   const EndLoading end = make_end_pressure(Scope(p, "bore"));
+  // `bore/loading = recorded load`: the ring on its charge's recorded specific force on each cell
+  // of the section, on the material that started there (ring_load_table.hpp); 0 on the bore.
+  if (const auto load = make_recorded_load(Scope(p, "bore"))) {
+    if (end.lower) {
+      throw InputError(
+          "'bore/end loading = table' with 'bore/loading = recorded load': the recorded ring "
+          "load already holds the products' push on the end faces; drop the end tables");
+    }
+    s.body_acceleration = [load](double t, const Vector3& x0, const Vector3& x) {
+      const RingLoadSample g = load->acceleration(t, std::hypot(x0[0], x0[1]), x0[2]);
+      const double r = std::hypot(x[0], x[1]);
+      return Vector3(g.radial * x[0] / r, g.radial * x[1] / r, g.axial);
+    };
+  }
   if (end.lower) {
     s.end_pressure = [end](double t, double r, bool upper) {
       return (upper ? end.upper : end.lower)->pressure(t, r, r);

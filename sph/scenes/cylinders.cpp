@@ -12,6 +12,7 @@
 
 #include "run_support/ring_dimensions.hpp"
 #include "shared_materials/bore_pressure.hpp"
+#include "shared_materials/ring_load_table.hpp"
 #include "sph/scene_outputs.hpp"
 #include "sph/scene_registry.hpp"
 #include "sph/scenes/ring_layout.hpp"
@@ -149,6 +150,17 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
     const double r = std::hypot(x[0], x[1]);
     return bore->pressure(t, x[2], r) * (r / r0);
   };
+  // `bore/loading = recorded load`: the ring on its charge's recorded specific force on each
+  // cell of the section, on the material that started there (ring_load_table.hpp); the bore
+  // pressure is then 0.
+  if (const auto load = make_recorded_load(Scope(p, "bore"))) {
+    s.boundaries.surface_pressure = nullptr;
+    s.boundaries.body_acceleration = [load](double t, const Vec<3>& x0, const Vec<3>& x) {
+      const RingLoadSample g = load->acceleration(t, std::hypot(x0[0], x0[1]), x0[2]);
+      const double r = std::hypot(x[0], x[1]);
+      return Vec<3>(g.radial * x[0] / r, g.radial * x[1] / r, g.axial);
+    };
+  }
   return s;
 }
 
@@ -173,7 +185,8 @@ Scene<2> build_gurney(const Parameters& parameters) {
 
 namespace {
 const bool registered_0 = register_scene<3>("ring", {build_ring, add_bore_pressure_output, true});
-const bool registered_1 = register_scene<3>("ring pressure", {build_ring_pressure, add_tracer_output, true});
+const bool registered_1 =
+    register_scene<3>("ring pressure", {build_ring_pressure, add_tracer_output, true});
 const bool registered_2 = register_scene<2>("gurney", {build_gurney, nullptr, true});
 }  // namespace
 

@@ -1,0 +1,160 @@
+#include "shared_materials/ring_load_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "shared_materials/parameters.hpp"
+#include "shared_materials/table_text.hpp"
+
+namespace ringfrag {
+namespace {
+
+constexpr const char* kHeader = "time_s,r0_m,z0_m,radial_m_s2,axial_m_s2";
+
+bool strictly_increasing(const std::vector<double>& x) {
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (!(x[i] > x[i - 1])) return false;
+  }
+  return true;
+}
+
+/// The index of the value of the sorted axis x nearest to `value` (cells end midway).
+std::size_t nearest(const std::vector<double>& x, double value) {
+  const auto [i, w] = table_text::bracket(x, std::clamp(value, x.front(), x.back()));
+  return w > 0.5 ? i + 1 : i;
+}
+
+/// The rows of a table being read: the first time's cells set the grid the others must repeat.
+class RowReader {
+ public:
+  explicit RowReader(const std::string& origin) : origin_(origin) {}
+  void row(const double v[5], int line) {
+    line_ = line;
+    if (times_.empty() || v[0] != times_.back()) start_time(v[0]);
+    if (times_.size() == 1) {
+      cells_.push_back({v[1], v[2]});
+    } else if (column_ >= cells_.size() || !same_cell(cells_[column_], v[1], v[2])) {
+      fail("the cell (" + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+           ") is not the one expected at this position of the time's rows (as at the first time)");
+    }
+    values_.push_back(v[3]);
+    values_.push_back(v[4]);
+    ++column_;
+  }
+  RecordedRingLoad finish(int line) {
+    line_ = line;
+    if (times_.empty()) fail("no data rows after the header");
+    if (column_ != cells_.size()) fail("the last time has fewer cells than the first");
+    std::vector<double> r0, z0;
+    for (const auto& [r, z] : cells_) {
+      if (r0.empty() || r != r0.back()) r0.push_back(r);
+      if (r0.size() == 1) z0.push_back(z);
+    }
+    if (r0.size() * z0.size() != cells_.size() || !strictly_increasing(r0) ||
+        !strictly_increasing(z0)) {
+      fail("the cells are not a grid sorted by r0, then z0 (every r0 with the same z0 values)");
+    }
+    for (std::size_t c = 0; c < cells_.size(); ++c) {
+      if (!same_cell(cells_[c], r0[c / z0.size()], z0[c % z0.size()]))
+        fail("the cells are not a grid sorted by r0, then z0");
+    }
+    return RecordedRingLoad(std::move(times_), std::move(r0), std::move(z0), std::move(values_));
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(origin_ + ":" + std::to_string(line_) + ": " + what +
+                     " (recorded ring load: header '" + kHeader +
+                     "', rows sorted by time, the same cells at every time)");
+  }
+
+ private:
+  void start_time(double t) {
+    if (!times_.empty() && !(t > times_.back())) fail("time_s decreases");
+    if (times_.size() > 1 && column_ != cells_.size())
+      fail("a time has fewer cells than the first");
+    times_.push_back(t);
+    column_ = 0;
+  }
+  static bool same_cell(const std::pair<double, double>& c, double r, double z) {
+    const double tolerance = 1e-9 * std::max({std::fabs(c.first), std::fabs(c.second), 1e-3});
+    return std::fabs(c.first - r) <= tolerance && std::fabs(c.second - z) <= tolerance;
+  }
+  std::string origin_;
+  int line_ = 0;
+  std::vector<double> times_, values_;
+  std::vector<std::pair<double, double>> cells_;
+  std::size_t column_ = 0;
+};
+
+}  // namespace
+
+RecordedRingLoad::RecordedRingLoad(std::vector<double> times, std::vector<double> r0,
+                                   std::vector<double> z0, std::vector<double> values)
+    : times_(std::move(times)), r0_(std::move(r0)), z0_(std::move(z0)), values_(std::move(values)) {
+  if (times_.empty() || r0_.empty() || z0_.empty() ||
+      values_.size() != 2 * times_.size() * r0_.size() * z0_.size()) {
+    throw InputError("recorded ring load: need at least one time and cell, and two values each");
+  }
+  if (!strictly_increasing(times_) || !strictly_increasing(r0_) || !strictly_increasing(z0_))
+    throw InputError("recorded ring load: times, r0 and z0 must increase strictly");
+}
+
+RecordedRingLoad RecordedRingLoad::from_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open the recorded ring load '" + path + "'");
+  return from_stream(in, path);
+}
+
+RecordedRingLoad RecordedRingLoad::from_stream(std::istream& in, const std::string& origin) {
+  RowReader reader(origin);
+  std::string raw;
+  int line_number = 0;
+  bool header_seen = false;
+  while (std::getline(in, raw)) {
+    ++line_number;
+    const std::string line = table_text::without_spaces(raw);
+    if (line.empty() || line[0] == '#') continue;
+    if (!header_seen) {
+      if (line != kHeader) {
+        throw InputError(origin + ":" + std::to_string(line_number) + ": expected the header '" +
+                         kHeader + "', found '" + line + "'");
+      }
+      header_seen = true;
+      continue;
+    }
+    const std::vector<std::string> fields = table_text::split_commas(line);
+    double v[5];
+    if (fields.size() != 5) {
+      throw InputError(origin + ":" + std::to_string(line_number) + ": expected 5 values, found " +
+                       std::to_string(fields.size()));
+    }
+    for (int k = 0; k < 5; ++k) {
+      if (!parse_finite_number(fields[k], v[k])) {
+        throw InputError(origin + ":" + std::to_string(line_number) + ": '" + fields[k] +
+                         "' is not a finite number");
+      }
+    }
+    reader.row(v, line_number);
+  }
+  if (!header_seen) throw InputError(origin + ": no header line '" + std::string(kHeader) + "'");
+  return reader.finish(line_number);
+}
+
+std::size_t RecordedRingLoad::cell(double r0, double z0) const {
+  return nearest(r0_, r0) * z0_.size() + nearest(z0_, z0);
+}
+
+RingLoadSample RecordedRingLoad::acceleration(double time, double r0, double z0) const {
+  if (time < times_.front()) return {};
+  const std::size_t cells = r0_.size() * z0_.size(), c = cell(r0, z0);
+  auto at = [&](std::size_t i) {
+    const double* v = &values_[2 * (i * cells + c)];
+    return RingLoadSample{v[0], v[1]};
+  };
+  if (time >= times_.back()) return at(times_.size() - 1);
+  const auto [i, w] = table_text::bracket(times_, time);
+  const RingLoadSample a = at(i), b = at(i + 1);
+  return {(1 - w) * a.radial + w * b.radial, (1 - w) * a.axial + w * b.axial};
+}
+
+}  // namespace ringfrag
