@@ -161,7 +161,13 @@ ExplicitModel::Element ExplicitModel::create_element(
   const double rho0 = material_.reference_density();
   e.mass = rho0 * g.volume;
   e.node_mass.fill(0.0);
-  e.initial_centre = centroid(x);
+  e.initial_extent = {INFINITY, 0.0, INFINITY, -INFINITY};
+  for (const Vector3& p : x) {
+    e.initial_extent[0] = std::min(e.initial_extent[0], radius_of(p));
+    e.initial_extent[1] = std::max(e.initial_extent[1], radius_of(p));
+    e.initial_extent[2] = std::min(e.initial_extent[2], p[2]);
+    e.initial_extent[3] = std::max(e.initial_extent[3], p[2]);
+  }
   for (int q = 0; q < kPoints; ++q) {
     // Lumped masses: the row sums of the consistent mass matrix (8-point rule) either way; a
     // one-point element's single point carries the element's mass.
@@ -380,7 +386,7 @@ double ExplicitModel::update_element(Element& e, double dt) {
   }
   apply_bore_pressure(e, x);
   if (end_pressure_) apply_end_pressure(e, x);
-  if (body_acceleration_) apply_body_acceleration(e, x);
+  if (recorded_load_) apply_recorded_load(&e - elements_.data(), x);
   // Critical step of the element with bulk viscosity (LS-DYNA theory manual, solids):
   // dt = l / (Q + sqrt(Q^2 + c^2)), Q = Q1 c + Q2 l |tr D| in compression.
   const double c = e.sound_speed;
@@ -476,11 +482,22 @@ void ExplicitModel::apply_end_pressure(const Element& e, const NodeVectors& x) {
   }
 }
 
-void ExplicitModel::apply_body_acceleration(const Element& e, const NodeVectors& x) {
+void ExplicitModel::set_recorded_load(std::shared_ptr<const RecordedRingLoad> load) {
+  recorded_load_ = std::move(load);
+  load_shares_.clear();
+  for (const Element& e : elements_) {
+    const auto& [r_lo, r_hi, z_lo, z_hi] = e.initial_extent;
+    load_shares_.push_back(recorded_load_->overlap(r_lo, r_hi, z_lo, z_hi));
+  }
+}
+
+void ExplicitModel::apply_recorded_load(std::size_t element, const NodeVectors& x) {
+  const Element& e = elements_[element];
+  const RingLoadSample g = recorded_load_->acceleration(time_, load_shares_[element]);
   for (int a = 0; a < kNodes; ++a) {
-    const Vector3 g = body_acceleration_(time_, e.initial_centre, x[a]);
-    for (int d = 0; d < 3; ++d)
-      external_force_.local_element(e.dofs[3 * a + d]) += e.node_mass[a] * g[d];
+    const Vector3 force =
+        e.node_mass[a] * (g.radial * radial_unit(x[a]) + g.axial * Vector3::UnitZ());
+    for (int d = 0; d < 3; ++d) external_force_.local_element(e.dofs[3 * a + d]) += force[d];
   }
 }
 

@@ -27,6 +27,7 @@
 #include "run_support/ring_history.hpp"
 #include "run_support/tracers.hpp"
 #include "shared_materials/material.hpp"
+#include "shared_materials/ring_load_table.hpp"
 
 namespace ringfrag {
 class Archive;
@@ -72,11 +73,6 @@ using SurfacePressure =
 /// Pressure [Pa, compression positive] on an end face at time t [s] whose centre is now at radius
 /// r [m], on the lower (z = 0, upper = false) or the upper end of the initial ring.
 using EndPressure = std::function<double(double time, double radius, bool upper)>;
-
-/// A specific force [m/s^2] on the material, as a function of time, the initial centre of the
-/// element and the current position of the node it acts on (the recorded ring load).
-using BodyAcceleration =
-    std::function<Vector3(double time, const Vector3& initial_centre, const Vector3& x)>;
 
 /// Global (all-rank) measures of the ring at one instant; columns of history.csv.
 struct RingMeasures {
@@ -151,9 +147,11 @@ class ExplicitModel {
   /// each face's current axial projection (the products' load recorded by the SPH ring on its
   /// charge, docs/fem.md "Loading (c)").
   void set_end_pressure(EndPressure end_pressure) { end_pressure_ = std::move(end_pressure); }
-  /// Each node of a live element receives its share of the element's mass (the lumped row sum)
-  /// times g, in addition to the surface loads.
-  void set_body_acceleration(BodyAcceleration g) { body_acceleration_ = std::move(g); }
+  /// The recorded ring load (shared_materials/ring_load_table.hpp): each node of a live element
+  /// receives its share of the element's mass (the lumped row sum) times g, g the mean over the
+  /// recording's cells weighted by their shares of the element's initial (r, z) extent, radial
+  /// along the node's current radius; in addition to the surface loads.
+  void set_recorded_load(std::shared_ptr<const RecordedRingLoad> load);
 
   /// Saves or restores this rank's state (fem/checkpoint.cpp; no communication). After
   /// restoring, every rank calls finish_restore() (the ghost values; collective).
@@ -204,8 +202,9 @@ class ExplicitModel {
   SurfacePressure bore_pressure_;
   EndPressure end_pressure_;  ///< none: free end faces
   void apply_end_pressure(const Element& e, const NodeVectors& x);
-  BodyAcceleration body_acceleration_;  ///< none: no body load
-  void apply_body_acceleration(const Element& e, const NodeVectors& x);
+  std::shared_ptr<const RecordedRingLoad> recorded_load_;               ///< none: no body load
+  std::vector<std::vector<RecordedRingLoad::CellWeight>> load_shares_;  ///< per element
+  void apply_recorded_load(std::size_t element, const NodeVectors& x);
 
   dealii::parallel::distributed::Triangulation<3> triangulation_;
   dealii::FESystem<3> fe_;
@@ -227,7 +226,7 @@ class ExplicitModel {
     double mass;                             ///< rho0 V0 [kg]
     std::array<double, kPoints> point_mass;  ///< rho0 w_q det J0_q [kg]
     std::array<double, kNodes> node_mass;  ///< the element's share of each node's lumped mass [kg]
-    Vector3 initial_centre;                ///< centroid of the initial nodes [m]
+    std::array<double, 4> initial_extent;  ///< r_min, r_max, z_min, z_max of the nodes at t = 0 [m]
     std::array<MaterialState, kPoints> state;
     std::array<Tensor3, kPoints> stress;        ///< Cauchy stress incl. bulk viscosity [Pa]
     std::array<double, kPoints> energy;         ///< specific internal energy [J/kg]

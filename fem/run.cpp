@@ -104,7 +104,7 @@ FemRun::FemRun(const RunOptions& options, MPI_Comm comm)
   model_ = std::make_unique<ExplicitModel>(comm, scene_.mesh, *scene_.material, scene_.settings,
                                            scene_.bore_pressure, scene_.initial_velocity);
   if (scene_.end_pressure) model_->set_end_pressure(scene_.end_pressure);
-  if (scene_.body_acceleration) model_->set_body_acceleration(scene_.body_acceleration);
+  if (scene_.recorded_load) model_->set_recorded_load(scene_.recorded_load);
   describe(parameters);
   outputs_ = fem_outputs(dir_, write_points, comm, scene_.tracer_ring);
 }

@@ -23,8 +23,8 @@ struct Scene {
   std::unique_ptr<Material> material;
   ModelSettings settings;
   SurfacePressure bore_pressure;
-  EndPressure end_pressure;            ///< none: free end faces
-  BodyAcceleration body_acceleration;  ///< none: no body load (the recorded ring load)
+  EndPressure end_pressure;                               ///< none: free end faces
+  std::shared_ptr<const RecordedRingLoad> recorded_load;  ///< none: no body load
   /// The ring whose tracer points the run follows (tracers.csv); none for other bodies.
   std::optional<RingDimensions> tracer_ring;
   Vector3 initial_velocity = Vector3::Zero();

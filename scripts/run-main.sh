@@ -5,10 +5,11 @@
 #                       history.csv, fragments.csv, summary.json, snapshots/ (ParaView:
 #                       snapshot.xdmf), ring.png (expansion history and fragment masses),
 #                       crack_pattern.png (damage on the ring at the end, along the axis)
-#   out/ring_1x1/compare/  the expansion history of the same ring by SPH and FE under the
-#                       analytic bore loading (cases/ring_1x1_pressure.prm, 30 us) next to the
-#                       SPH run with the explosive and the Gurney velocity: expansion.png,
-#                       hoop_stress.png, metrics.md
+#   out/ring_1x1/compare/  the FE check of that run: the ring alone driven by the load the
+#                       products applied in it (ring_load.csv), in SPH and FE, up to the first
+#                       separation, against the run itself: expansion.png, hoop_stress.png,
+#                       metrics.md, tracers.png, tracers.md (stress, plastic strain, temperature
+#                       at the same material points)
 # and the study's material calibration setting (Section 2.6, Figure 2) on one material point:
 #   out/material/static_<law>_<damage>/     quasi-static tension (1e-3 1/s, 293 K, isothermal),
 #                                           without damage and with LEf coupled at c = 0.3
@@ -28,13 +29,23 @@ last=$(ls "$ring"/snapshots/snapshot_*.h5 | tail -n 1)
 /usr/bin/python3 compare/plot_snapshot.py "$last" -o "$ring/crack_pattern.png"
 /usr/bin/python3 compare/plot_snapshot.py "$last" --field fragment_id -o "$ring/fragments.png"
 
-# SPH against FE on identical loading, and against the run with the explosive (about 1 min).
+# The FE check of the SPH run on the loading that run applied (issue 12): the ring alone, driven
+# in both solvers by the products' force the ring on its charge recorded (ring_load.csv, docs/sph.md
+# "Recorded ring load"), with the case's damage, up to the first separation (the first
+# fragment_count.csv row with 2 or more fragments; the end time if none). About 2 min.
+separation=$(awk -F, 'NR > 1 && $2 >= 2 { print $1; exit }' "$ring/fragment_count.csv")
+replay_end=${separation:-$(/usr/bin/python3 -c "import json; print(json.load(open('$ring/summary.json'))['end_time_s'])")}
+replay=(--end-time "$replay_end" --set "bore/loading=recorded load"
+  --set "bore/load file=$PWD/$ring/ring_load.csv")
 pressure=out/ring_1x1_pressure
-build/bin/ringfrag-sph cases/ring_1x1_pressure.prm -o "$pressure/sph" --no-plot
-build/bin/ringfrag-fem cases/ring_1x1_pressure.prm -o "$pressure/fem"
-/usr/bin/python3 compare/ringfrag-compare "$pressure/fem" "$pressure/sph" "$ring" \
-  --label "FE, bore loading (a)" --label "SPH, bore loading (a)" --label "SPH, explosive" \
-  -o out/ring_1x1/compare
+build/bin/ringfrag-sph cases/ring_1x1_pressure.prm "${replay[@]}" -o "$pressure/sph_replay" --no-plot
+OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np "$(nproc)" \
+  build/bin/ringfrag-fem cases/ring_1x1_pressure.prm "${replay[@]}" -o "$pressure/fem_replay"
+labels=(--label "SPH, explosive" --label "SPH, replayed load" --label "FE, replayed load")
+/usr/bin/python3 compare/ringfrag-compare "$ring" "$pressure/sph_replay" "$pressure/fem_replay" \
+  "${labels[@]}" -o out/ring_1x1/compare
+/usr/bin/python3 compare/tracer_compare.py "$ring" "$pressure/sph_replay" "$pressure/fem_replay" \
+  "${labels[@]}" -o out/ring_1x1/compare
 
 drive=build/bin/ringfrag-material
 python=/usr/bin/python3

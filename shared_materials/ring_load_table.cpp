@@ -19,10 +19,29 @@ bool strictly_increasing(const std::vector<double>& x) {
   return true;
 }
 
-/// The index of the value of the sorted axis x nearest to `value` (cells end midway).
-std::size_t nearest(const std::vector<double>& x, double value) {
-  const auto [i, w] = table_text::bracket(x, std::clamp(value, x.front(), x.back()));
-  return w > 0.5 ? i + 1 : i;
+/// The boundaries of the cells centred at x: midway between centres, the end cells as far
+/// beyond their centres as halfway to the neighbour (one cell: +-1 m, all of space).
+std::vector<double> cell_edges(const std::vector<double>& x) {
+  std::vector<double> edges(x.size() + 1);
+  for (std::size_t i = 1; i < x.size(); ++i) edges[i] = 0.5 * (x[i - 1] + x[i]);
+  edges.front() = x.size() > 1 ? x.front() - (edges[1] - x.front()) : x.front() - 1.0;
+  edges.back() = x.size() > 1 ? x.back() + (x.back() - edges[x.size() - 1]) : x.back() + 1.0;
+  return edges;
+}
+
+/// The overlap of [lo, hi] with each cell between `edges`, measured by `measure(a, b)` of the
+/// common interval, the end cells taking what lies beyond the ends; empty cells left out.
+template <class Measure>
+std::vector<std::pair<std::size_t, double>> overlaps(const std::vector<double>& edges, double lo,
+                                                     double hi, Measure measure) {
+  std::vector<std::pair<std::size_t, double>> out;
+  const std::size_t n = edges.size() - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::max(lo, i == 0 ? -INFINITY : edges[i]);
+    const double b = std::min(hi, i + 1 == n ? INFINITY : edges[i + 1]);
+    if (b > a) out.push_back({i, measure(a, b)});
+  }
+  return out;
 }
 
 /// The rows of a table being read: the first time's cells set the grid the others must repeat.
@@ -97,6 +116,8 @@ RecordedRingLoad::RecordedRingLoad(std::vector<double> times, std::vector<double
   }
   if (!strictly_increasing(times_) || !strictly_increasing(r0_) || !strictly_increasing(z0_))
     throw InputError("recorded ring load: times, r0 and z0 must increase strictly");
+  r_edges_ = cell_edges(r0_);
+  z_edges_ = cell_edges(z0_);
 }
 
 RecordedRingLoad RecordedRingLoad::from_file(const std::string& path) {
@@ -140,21 +161,51 @@ RecordedRingLoad RecordedRingLoad::from_stream(std::istream& in, const std::stri
   return reader.finish(line_number);
 }
 
-std::size_t RecordedRingLoad::cell(double r0, double z0) const {
-  return nearest(r0_, r0) * z0_.size() + nearest(z0_, z0);
+std::vector<RecordedRingLoad::CellWeight> RecordedRingLoad::overlap(double r_lo, double r_hi,
+                                                                    double z_lo,
+                                                                    double z_hi) const {
+  // Volume shares: int r dr over the radial overlap times the axial overlap. A degenerate range
+  // (a point) falls in the cell holding it.
+  const double dr = std::max(r_hi - r_lo, 1e-12), dz = std::max(z_hi - z_lo, 1e-12);
+  const double r_mid = 0.5 * (r_lo + r_hi), z_mid = 0.5 * (z_lo + z_hi);
+  const auto radial = overlaps(r_edges_, r_mid - 0.5 * dr, r_mid + 0.5 * dr,
+                               [](double a, double b) { return 0.5 * (b * b - a * a); });
+  const auto axial = overlaps(z_edges_, z_mid - 0.5 * dz, z_mid + 0.5 * dz,
+                              [](double a, double b) { return b - a; });
+  std::vector<CellWeight> shares;
+  double total = 0;
+  for (const auto& [i, wr] : radial) {
+    for (const auto& [k, wz] : axial) {
+      shares.push_back({i * z0_.size() + k, wr * wz});
+      total += wr * wz;
+    }
+  }
+  for (CellWeight& s : shares) s.weight /= total;
+  return shares;
+}
+
+RingLoadSample RecordedRingLoad::at(std::size_t i, const std::vector<CellWeight>& shares) const {
+  const std::size_t cells = r0_.size() * z0_.size();
+  RingLoadSample g;
+  for (const CellWeight& s : shares) {
+    const double* v = &values_[2 * (i * cells + s.cell)];
+    g.radial += s.weight * v[0];
+    g.axial += s.weight * v[1];
+  }
+  return g;
+}
+
+RingLoadSample RecordedRingLoad::acceleration(double time,
+                                              const std::vector<CellWeight>& shares) const {
+  if (time < times_.front()) return {};
+  if (time >= times_.back()) return at(times_.size() - 1, shares);
+  const auto [i, w] = table_text::bracket(times_, time);
+  const RingLoadSample a = at(i, shares), b = at(i + 1, shares);
+  return {(1 - w) * a.radial + w * b.radial, (1 - w) * a.axial + w * b.axial};
 }
 
 RingLoadSample RecordedRingLoad::acceleration(double time, double r0, double z0) const {
-  if (time < times_.front()) return {};
-  const std::size_t cells = r0_.size() * z0_.size(), c = cell(r0, z0);
-  auto at = [&](std::size_t i) {
-    const double* v = &values_[2 * (i * cells + c)];
-    return RingLoadSample{v[0], v[1]};
-  };
-  if (time >= times_.back()) return at(times_.size() - 1);
-  const auto [i, w] = table_text::bracket(times_, time);
-  const RingLoadSample a = at(i), b = at(i + 1);
-  return {(1 - w) * a.radial + w * b.radial, (1 - w) * a.axial + w * b.axial};
+  return acceleration(time, overlap(r0, r0, z0, z0));
 }
 
 }  // namespace ringfrag

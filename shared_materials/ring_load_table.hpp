@@ -19,10 +19,13 @@
 //
 // One row per cell and time, sorted by time; within a time the cells in the same order at every
 // time: r0 increasing, and within one r0, z0 increasing, over a tensor grid (every r0 with the
-// same z0 values). Lookup: the cell nearest to (r0, z0) (the cells tile the section, so each
-// recorded cell's force lands on the same material), linear in time; 0 before the first time,
-// the last time's values held after it. A file that breaks these rules is refused with an
-// InputError naming the file and line.
+// same z0 values). The cells tile the section: each ends midway to its neighbours, the end cells
+// as far beyond their centres as halfway to the neighbour. Lookup for a piece of material that
+// started in [r_lo, r_hi] x [z_lo, z_hi] (a particle's layer cell, an element): the mean of the
+// cells' g weighted by their share of its volume (overlap of r dr dz), so that the force each
+// recorded cell carried lands on the same material whatever the replay's resolution; linear in
+// time; 0 before the first time, the last time's values held after it. A file that breaks these
+// rules is refused with an InputError naming the file and line.
 #pragma once
 
 #include <istream>
@@ -50,14 +53,25 @@ class RecordedRingLoad {
   RecordedRingLoad(std::vector<double> times, std::vector<double> r0, std::vector<double> z0,
                    std::vector<double> values);
 
-  /// g at time t [s] on the material that started at radius r0 and height z0 [m].
+  /// One cell's share of a piece of material.
+  struct CellWeight {
+    std::size_t cell;
+    double weight;
+  };
+  /// The cells that the material which started in [r_lo, r_hi] x [z_lo, z_hi] [m] overlaps,
+  /// with their shares of its volume (summing to 1; beyond the section: the end cells).
+  std::vector<CellWeight> overlap(double r_lo, double r_hi, double z_lo, double z_hi) const;
+  /// g at time t [s] on the material with these cell shares.
+  RingLoadSample acceleration(double time, const std::vector<CellWeight>& shares) const;
+  /// g at time t [s] on the material that started at radius r0 and height z0 [m] (its cell).
   RingLoadSample acceleration(double time, double r0, double z0) const;
 
   const std::vector<double>& times() const { return times_; }
 
  private:
-  std::size_t cell(double r0, double z0) const;
+  RingLoadSample at(std::size_t time_index, const std::vector<CellWeight>& shares) const;
   std::vector<double> times_, r0_, z0_, values_;
+  std::vector<double> r_edges_, z_edges_;  ///< cell boundaries: midway, the ends extended
 };
 
 /// The recorded load named by `scope/load file` when `scope/loading = recorded load`, else null.

@@ -86,6 +86,8 @@ void Simulation<dim>::initialise() {
   rebuild_neighbours();
   select_neighbours();
   compute_forces();
+  apply_surface_pressure();
+  apply_body_acceleration();
 }
 
 template <int dim>
@@ -123,6 +125,7 @@ void Simulation<dim>::step(double dt) {
     throw NumericalBlowUp(m.str());
   }
   auto start = Clock::now();
+  external_work_ += load_work(0.5 * dt);  // over the first half kick
   const std::size_t n = p_.n_real;
   long active = 0;
 #pragma omp parallel for reduction(+ : active)
@@ -166,11 +169,11 @@ void Simulation<dim>::step(double dt) {
   profile_.pair_loops += seconds_since(start);
 
   start = Clock::now();
+  external_work_ += load_work(0.5 * dt);  // over the second half kick
 #pragma omp parallel for
   for (std::size_t a = 0; a < p_.n_real; ++a) {  // (n_real changes when particles migrate)
     if (p_.active[a] && !p_.fixed[a]) p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 8.
   }
-  external_work_ += external_power_work(dt);
   ++steps_;
   check_state();
   profile_.other += seconds_since(start);
@@ -633,21 +636,23 @@ void Simulation<dim>::apply_body_acceleration() {
 }
 
 template <int dim>
-double Simulation<dim>::external_power_work(double dt) const {
-  // The work of the loads over the step, with the mid-step velocity (trapezoidal force).
+double Simulation<dim>::load_work(double half_dt) const {
+  // The work of the loads over one half kick v -> v + half_dt a, with the velocity's mean over
+  // it: exactly the kinetic energy the loads alone would give (velocity Verlet).
+  if (!boundaries_.surface_pressure && !boundaries_.body_acceleration) return 0.0;
   double work = 0;
-  if (!boundaries_.surface_pressure && !boundaries_.body_acceleration) return work;
   for (std::size_t a = 0; a < p_.n_real; ++a) {
-    if (!p_.active[a]) continue;
+    if (!p_.active[a] || p_.fixed[a]) continue;
+    Vec<dim> force = Vec<dim>::Zero();
     if (boundaries_.surface_pressure && p_.surface_area[a] > 0) {
-      const double force = boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a];
-      work += -force * p_.surface_normal[a].dot(p_.velocity[a]) * dt;
+      force -= boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a] *
+               p_.surface_normal[a];
     }
     if (boundaries_.body_acceleration) {
-      const Vec<dim> g =
-          boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
-      work += p_.mass[a] * g.dot(p_.velocity[a]) * dt;
+      force +=
+          p_.mass[a] * boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
     }
+    work += half_dt * force.dot(p_.velocity[a] + 0.5 * half_dt * p_.acceleration[a]);
   }
   return work;
 }

@@ -251,8 +251,8 @@ class Simulation {
   void record_failure(std::size_t a, const StressUpdate& update);
   void apply_surface_pressure();
   void apply_body_acceleration();
-  /// The work over the step dt of the surface pressure and the body acceleration [J].
-  double external_power_work(double dt) const;
+  /// The work of the surface pressure and the body acceleration over a half kick [J].
+  double load_work(double half_dt) const;
   /// Periodic wrap of the positions; particles outside the domain box are removed.
   void wrap_and_remove_escaped();
   void check_state() const;

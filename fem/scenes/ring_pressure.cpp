@@ -40,11 +40,7 @@ Scene ring_pressure(const Parameters& p) {
           "'bore/end loading = table' with 'bore/loading = recorded load': the recorded ring "
           "load already holds the products' push on the end faces; drop the end tables");
     }
-    s.body_acceleration = [load](double t, const Vector3& x0, const Vector3& x) {
-      const RingLoadSample g = load->acceleration(t, std::hypot(x0[0], x0[1]), x0[2]);
-      const double r = std::hypot(x[0], x[1]);
-      return Vector3(g.radial * x[0] / r, g.radial * x[1] / r, g.axial);
-    };
+    s.recorded_load = load;
   }
   if (end.lower) {
     s.end_pressure = [end](double t, double r, bool upper) {

@@ -153,10 +153,18 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   // `bore/loading = recorded load`: the ring on its charge's recorded specific force on each
   // cell of the section, on the material that started there (ring_load_table.hpp); the bore
   // pressure is then 0.
+  // A particle stands for the layer cell around it (cylindrical layout: (ro - ri) / n_r by
+  // h / n_z, n = round(extent / dx)); g is the mean over the recording's cells weighted by their
+  // shares of it, so the recorded force lands on the same material at any replay dx.
   if (const auto load = make_recorded_load(Scope(p, "bore"))) {
     s.boundaries.surface_pressure = nullptr;
-    s.boundaries.body_acceleration = [load](double t, const Vec<3>& x0, const Vec<3>& x) {
-      const RingLoadSample g = load->acceleration(t, std::hypot(x0[0], x0[1]), x0[2]);
+    const double dr = (d.outer_radius - d.inner_radius) /
+                      std::max(1L, std::lround((d.outer_radius - d.inner_radius) / dx));
+    const double dz = d.height / std::max(1L, std::lround(d.height / dx));
+    s.boundaries.body_acceleration = [load, dr, dz](double t, const Vec<3>& x0, const Vec<3>& x) {
+      const double r0 = std::hypot(x0[0], x0[1]);
+      const RingLoadSample g = load->acceleration(
+          t, load->overlap(r0 - 0.5 * dr, r0 + 0.5 * dr, x0[2] - 0.5 * dz, x0[2] + 0.5 * dz));
       const double r = std::hypot(x[0], x[1]);
       return Vec<3>(g.radial * x[0] / r, g.radial * x[1] / r, g.axial);
     };

@@ -66,3 +66,34 @@ TEST(RecordedLoading, EndPressuresAreTheAxialForcesIntoTheRingOverTheAnnulus) {
 
 }  // namespace
 }  // namespace ringfrag::sph
+
+namespace ringfrag::sph {
+namespace {
+
+TEST(RecordedLoading, RingLoadIsEachCellsForceOverItsMassWhereTheMaterialStarted) {
+  // Ring 19-22 mm x 0-2 mm at dx = 1 mm: 3 x 2 cells. Masses 1 kg each (ring_at).
+  Particles<3> p = ring_at({{0.0195, 0.5e-3}, {0.0196, 0.6e-3}, {0.0215, 1.5e-3}});
+  const SectionCells cells = section_cells(0.019, 0.022, 2e-3, 1e-3);
+  ASSERT_EQ(cells.n_r, 3);
+  ASSERT_EQ(cells.n_z, 2);
+  // The cells follow the material: particle 0 has moved radially to 30 mm and axially to 3 mm
+  // (outside the section) and to the polar angle 90 degrees, where the radial direction is +y.
+  p.position[0] = Vec<3>(0, 0.030, 3e-3);
+  const std::vector<Vec<3>> force = {Vec<3>(5, 4e3, 1e3), Vec<3>(2e3, 0, -3e3), Vec<3>(6e3, 0, 0)};
+  const std::vector<double> g = ring_load_profile(p, force, cells);
+  ASSERT_EQ(g.size(), 12u);
+  // Cell (0, 0) holds particles 0 and 1 (2 kg): radial (4 + 2) kN, axial (1 - 3) kN.
+  EXPECT_NEAR(g[0], 6e3 / 2, 1e-9);
+  EXPECT_NEAR(g[1], -2e3 / 2, 1e-9);
+  // Cell (2, 1) = index 2 * 2 + 1 holds particle 2: 6 kN over 1 kg.
+  EXPECT_NEAR(g[2 * 5], 6e3, 1e-9);
+  EXPECT_EQ(g[2 * 5 + 1], 0.0);
+  double others = 0;
+  for (int c : {1, 2, 3, 4}) others += std::fabs(g[2 * c]) + std::fabs(g[2 * c + 1]);
+  EXPECT_EQ(others, 0.0);  // cells without particles: 0
+  EXPECT_NEAR(cells.r_centre(5), 0.0215, 1e-15);
+  EXPECT_NEAR(cells.z_centre(5), 1.5e-3, 1e-15);
+}
+
+}  // namespace
+}  // namespace ringfrag::sph

@@ -22,5 +22,7 @@ ringfrag_sph_check(oscillating_plate check_oscillating_plate.py)
 ringfrag_sph_check(taylor_bar check_taylor_bar.py)
 ringfrag_sph_check(ring_pressure check_ring_pressure.py)
 ringfrag_sph_check(ring_pressure_table check_ring_pressure_table.py)
+# The recorded ring load in both solvers (Newton on a rigid translation; the replay of a recording).
+ringfrag_sph_check(recorded_load check_recorded_load.py $<TARGET_FILE:ringfrag-fem>)
 # Checkpoint and restart (docs/checkpoint.md): killed and restarted runs against uninterrupted ones.
 ringfrag_sph_check(restart check_restart.py)
