@@ -29,7 +29,8 @@ for ring in $rings; do
   dir=$out/$ring
   mkdir -p "$dir"
   echo "== ring $ring: SPH on its charge (recording), size $size m, damage $damage"
-  [ -f "$dir/charge/summary.json" ] ||
+  # A completed recording is reused (an interrupted run also writes a summary: not that one).
+  grep -q '"status": "completed"' "$dir/charge/summary.json" 2>/dev/null ||
     build/bin/ringfrag-sph "cases/ring_${ring}.prm" --dx "$size" --threads 2 --no-plot \
       "${options[@]}" -o "$dir/charge" | tail -1
   recorded=$PWD/$dir/charge
