@@ -5,9 +5,14 @@
 
 The solver gathers per particle over neighbour lists in a fixed order (sph/neighbour_search.hpp),
 so a run with --threads 1 and one with --threads 2 must write bitwise identical history.csv
-(and fragments.csv, profile.csv where written). Runs the Sod case (cases/verify_sod.prm, its
-default dx) and a short ring (cases/ring_1x1.prm --dx 3e-3 --end-time 3e-6). On a difference,
-prints the first differing line of each file and fails.
+(and fragments.csv, fragment_count.csv, failures.csv, profile.csv where written). Runs the Sod
+case (cases/verify_sod.prm, its default dx), a short ring (cases/ring_1x1.prm --dx 3e-3
+--end-time 3e-6) and the same ring broken into pieces: at dx = 3 mm with its charge extensions
+cut to 12 mm (as tests/sph_parallel/check_ranks.py, which asserts the same across MPI ranks; the
+full 45 / 32 mm charge runs away at this coarse dx, docs/sph.md "Particle layouts") to 80 us,
+where it has broken (6 fragments at 70 us); that run must give at least 2 fragments, so that the
+fragment list is tested and not one piece. On a difference, prints the first differing line of
+each file and fails.
 """
 import subprocess
 import sys
@@ -16,8 +21,13 @@ from pathlib import Path
 RUNS = {
     "sod": ("verify_sod.prm", []),
     "ring": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "3e-6"]),
+    "ring_fragments": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "80e-6",
+                                        "--set", "ring/charge extension left=12e-3",
+                                        "--set", "ring/charge extension right=12e-3"]),
 }
-COMPARED = ["history.csv", "fragments.csv", "profile.csv"]
+# Runs whose fragments.csv must hold at least this many fragments (else the check tests nothing).
+MIN_FRAGMENTS = {"ring_fragments": 2}
+COMPARED = ["history.csv", "fragments.csv", "fragment_count.csv", "failures.csv", "profile.csv"]
 
 
 def run(exe, case, out, threads, args):
@@ -46,6 +56,12 @@ def main():
         for threads in (1, 2):
             outs[threads] = work / f"{name}_threads{threads}"
             run(exe, source / "cases" / case, outs[threads], threads, args)
+        if name in MIN_FRAGMENTS:
+            rows = len((outs[1] / "fragments.csv").read_text().splitlines()) - 1
+            print(f"{name}: {rows} fragments")
+            if rows < MIN_FRAGMENTS[name]:
+                failures.append(f"{name}: {rows} fragment(s), fewer than {MIN_FRAGMENTS[name]}: "
+                                "the fragment list is not tested")
         for f in COMPARED:
             a, b = outs[1] / f, outs[2] / f
             if not a.exists() and not b.exists():

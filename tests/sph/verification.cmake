@@ -24,3 +24,5 @@ ringfrag_sph_check(ring_pressure check_ring_pressure.py)
 ringfrag_sph_check(ring_pressure_table check_ring_pressure_table.py)
 # Checkpoint and restart (docs/checkpoint.md): killed and restarted runs against uninterrupted ones.
 ringfrag_sph_check(restart check_restart.py)
+# Runs with --threads 2 (and the fragmented ring of check_thread_independence.py): two cores.
+set_tests_properties(sph.thread_independence PROPERTIES PROCESSORS 2)
