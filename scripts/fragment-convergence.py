@@ -17,8 +17,8 @@ scripts/run-study.py (imported), so an interrupted set resumes where it stopped 
 build/ while it runs cannot mix binaries. Each run folder also gets load.json (the 1-minute load
 average before and after the run: the machine is shared).
 
-The report (OUT/report/table.md, table.csv, and the figure, default OUT/report/
-fragment_convergence.png) is written from every completed run under OUT, whatever --dx this
+The report (OUT/report/table.md, table.csv, runs.csv, and the figure, default OUT/report/
+fragment_convergence.png, with FIGURE_masses.png beside it: N(mass >= m) per dx) is written from every completed run under OUT, whatever --dx this
 invocation ran, so the set can be run in stages. Per run:
 
   n_1g        fragments of at least 1 g (fragments.csv)
@@ -44,6 +44,7 @@ import importlib.util
 import json
 import math
 import os
+import re
 import sys
 import time
 
@@ -167,9 +168,9 @@ def load_run(run_dir):
 
 def collect(out_dir):
     """Every completed run under out_dir, grouped by dx (coarse to fine), seeds in order."""
-    results = [r for r in (load_run(d) for d in
-                           sorted(glob.glob(os.path.join(out_dir, "dx_*", "seed_*"))))
-               if r is not None]
+    dirs = [d for d in sorted(glob.glob(os.path.join(out_dir, "dx_*", "seed_*")))
+            if re.fullmatch(r"seed_[0-9]+", os.path.basename(d))]  # not .partial / .old
+    results = [r for r in (load_run(d) for d in dirs) if r is not None]
     groups = {}
     for r in sorted(results, key=lambda r: (-r["dx"], r["seed"])):
         groups.setdefault(r["dx"], []).append(r)
@@ -323,6 +324,14 @@ def plot(groups, path):
     plt.close(fig)
 
 
+def plot_masses(groups, path):
+    """N(mass >= m) per dx, mean over the seeds and min-max band (study_report's drawing)."""
+    import numpy as np
+    curves = [(f"dx {dx * 1e3:g} mm", [{"masses": np.array(r["masses"])} for r in results])
+              for dx, results in groups.items()]
+    study_report._plot_masses({"1:1 ring, 120 us": curves}, ["1:1 ring, 120 us"], path)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -397,8 +406,10 @@ def main():
     figure = os.path.abspath(args.figure or os.path.join(report, "fragment_convergence.png"))
     os.makedirs(os.path.dirname(figure), exist_ok=True)
     plot(groups, figure)
+    masses_figure = os.path.splitext(figure)[0] + "_masses.png"
+    plot_masses(groups, masses_figure)
     print("\n".join(lines[:2 * (3 + len(groups))]))
-    print(f"fragment-convergence: report in {report}, figure {figure}")
+    print(f"fragment-convergence: report in {report}, figures {figure}, {masses_figure}")
     if failed:
         print(f"fragment-convergence: error: {len(failed)} run(s) failed: {', '.join(failed)}",
               file=sys.stderr)
