@@ -33,6 +33,7 @@ invocation ran, so the set can be run in stages. Per run:
   settled_us  the time from which fragment_count.csv's count no longer changed
   lattice_symmetric compare/lattice_symmetry.py's paired fraction (>= 1 g, 3 mm, 2 %)
   ring_mass_g summary.json's ring_mass_kg
+  v30_mps, v_end_mps  the ring's mean radial velocity (history.csv) at 30 us and at the end
 and per dx the mean, sample std, min and max over the seeds, with the Grady and Mott count
 bands of compare/study_report.py (docs/studies.md) at the first separation's hoop strain rate.
 """
@@ -79,6 +80,8 @@ QUANTITIES = [
     ("settled_us", "count settled from [us]", 0),
     ("lattice_symmetric", "lattice-symmetric", 2),
     ("ring_mass_g", "ring mass [g]", 3),
+    ("v30_mps", "v_r at 30 us [m/s]", 0),
+    ("v_end_mps", "v_r at the end [m/s]", 0),
     ("energy_error_pct", "energy error [%]", 2),
     ("wall_time_s", "wall [s]", 0),
 ]
@@ -108,6 +111,12 @@ def plan(case, dxs, seeds, end_time, out_dir, solver):
 def _read_csv(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def _velocity_at(history, t):
+    """The ring's mean radial velocity [m/s] at time t (history.csv, linear interpolation)."""
+    rate, radius = study_report._rate_at(history, t)
+    return rate * radius
 
 
 def load_run(run_dir):
@@ -158,6 +167,8 @@ def load_run(run_dir):
         "settled_us": settled * 1e6 if settled is not None else 0.0,
         "lattice_symmetric": fraction,
         "ring_mass_g": ring_mass * 1e3,
+        "v30_mps": _velocity_at(history, 30e-6),
+        "v_end_mps": float(history[-1]["ring_mean_radial_velocity_mps"]),
         "energy_error_pct": 100.0 * summary.get("energy_error_rel", nan),
         "wall_time_s": summary.get("wall_time_s", nan),
         "load_before": load.get("load_before", nan), "load_after": load.get("load_after", nan),
