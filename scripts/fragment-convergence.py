@@ -31,7 +31,8 @@ invocation ran, so the set can be run in stages. Per run:
   separation_us     the first fragment_count.csv row with >= 2 fragments (so to the snapshot
               interval, 5 us)
   settled_us  the time from which fragment_count.csv's count no longer changed
-  lattice_symmetric compare/lattice_symmetry.py's paired fraction (>= 1 g, 3 mm, 2 %)
+  lattice_symmetric compare/lattice_symmetry.py's paired fraction (>= 1 g, 3 mm, 2 %), and
+              lattice_random_p95 the 95th percentile of its random placements of the same masses
   ring_mass_g summary.json's ring_mass_kg
   v30_mps, v_end_mps  the ring's mean radial velocity (history.csv) at 30 us and at the end
 and per dx the mean, sample std, min and max over the seeds, with the Grady and Mott count
@@ -79,12 +80,19 @@ QUANTITIES = [
     ("separation_us", "first separation [us]", 0),
     ("settled_us", "count settled from [us]", 0),
     ("lattice_symmetric", "lattice-symmetric", 2),
+    ("lattice_random_p95", "random placement, 95th percentile", 2),
     ("ring_mass_g", "ring mass [g]", 3),
     ("v30_mps", "v_r at 30 us [m/s]", 0),
     ("v_end_mps", "v_r at the end [m/s]", 0),
     ("energy_error_pct", "energy error [%]", 2),
     ("wall_time_s", "wall [s]", 0),
 ]
+
+
+def mm(dx):
+    """dx [m] as millimetres for tables: 1.5, 1.0, 0.879."""
+    text = f"{dx * 1e3:.3f}".rstrip("0")
+    return text + "0" if text.endswith(".") else text
 
 
 def dx_label(dx):
@@ -143,7 +151,9 @@ def load_run(run_dir):
             settled = float(row["time_s"])
     rate_sep, r_sep = study_report._rate_at(history, t_sep)
     band = study_report._band(r_sep, rate_sep)
-    fraction = lattice_symmetry.paired_fraction(*lattice_symmetry.read_fragments(run_dir))[0]
+    fragments = lattice_symmetry.read_fragments(run_dir)
+    fraction = lattice_symmetry.paired_fraction(*fragments)[0]
+    random_mean, random_p95 = lattice_symmetry.random_reference(*fragments)
     load = {}
     try:
         with open(os.path.join(run_dir, "load.json")) as f:
@@ -166,6 +176,7 @@ def load_run(run_dir):
         "separation_us": t_sep * 1e6 if t_sep is not None else nan,
         "settled_us": settled * 1e6 if settled is not None else 0.0,
         "lattice_symmetric": fraction,
+        "lattice_random_p95": random_p95,
         "ring_mass_g": ring_mass * 1e3,
         "v30_mps": _velocity_at(history, 30e-6),
         "v_end_mps": float(history[-1]["ring_mean_radial_velocity_mps"]),
@@ -208,7 +219,7 @@ def write_tables(groups, report):
             w.writerow(per_run)
             for dx, results in groups.items():
                 for r in results:
-                    w.writerow([f"{dx * 1e3:g}", r["seed"], r["n_particles"], r["n_steps"]]
+                    w.writerow([mm(dx), r["seed"], r["n_particles"], r["n_steps"]]
                                + [f"{r[q]:.6g}" for q, _, _ in QUANTITIES]
                                + [f"{r['strain_rate_separation']:.6g}"]
                                + [f"{r[k]:.3g}" for k in ("grady_low", "grady_high", "mott_low",
@@ -227,7 +238,7 @@ def write_tables(groups, report):
             w = csv.writer(f)
             w.writerow(header)
             for dx, results in groups.items():
-                row = [f"{dx * 1e3:g}", len(results), results[0]["n_particles"]]
+                row = [mm(dx), len(results), results[0]["n_particles"]]
                 for q, _, _ in QUANTITIES:
                     row += [f"{v:.6g}" for v in _stats([r[q] for r in results])]
                 row += [f"{_stats([r[k] for r in results])[0]:.3g}"
@@ -245,7 +256,7 @@ def write_tables(groups, report):
         for dx, results in groups.items():
             band = [_stats([r[key] for r in results])[0]
                     for key in ("grady_low", "grady_high", "mott_low", "mott_high")]
-            lines.append(f"| {dx * 1e3:g} | {len(results)} | {results[0]['n_particles']:,} | "
+            lines.append(f"| {mm(dx)} | {len(results)} | {results[0]['n_particles']:,} | "
                          + " | ".join(_cell([r[q] for r in results], d) for q, _, d in half)
                          + (f" | {band[0]:.0f}-{band[1]:.0f} | {band[2]:.0f}-{band[3]:.0f} |"
                             if k == 0 else " |"))
@@ -258,7 +269,7 @@ def write_tables(groups, report):
               "[g] | wall [s] | load before/after |", "|" + "---|" * 12]
     for dx, results in groups.items():
         for r in results:
-            lines.append(f"| {dx * 1e3:g} | {r['seed']} | {r['n_1g']} | {r['largest_g']:.2f} | "
+            lines.append(f"| {mm(dx)} | {r['seed']} | {r['n_1g']} | {r['largest_g']:.2f} | "
                          f"{r['mass_5g_g']:.1f} | {r['dust_g']:.2f} ({r['dust_pct']:.1f}) | "
                          f"{r['first_failure_us']:.2f} | {r['separation_us']:.0f} | "
                          f"{r['lattice_symmetric']:.2f} | {r['ring_mass_g']:.3f} | "
@@ -302,8 +313,13 @@ def plot(groups, path):
     axes[0, 2].set_title("(c) mass in fragments >= 5 g", fontsize=9)
     ax = axes[1, 0]
     panel(ax, "dust_pct", "dust [% of the ring]")
-    crack = [100.0 * 7800 * 9.5e-3 * 9.5e-3 * dx * 1e-3 / 0.1059338 for dx in dxs]
-    ax.plot(dxs, crack, "k:", label="one through-crack layer (rho h w dx), % of ring")
+    # A through-crack one particle layer wide holds rho h w dx (docs/sph.md, "The dust"); a ring
+    # of N pieces has N cracks.
+    count = [_stats([r["n_1g"] for r in groups[dx]])[0] for dx in sorted(groups, reverse=True)]
+    crack = [100.0 * n * 7800 * 9.5e-3 * 9.5e-3 * dx * 1e-3 / 0.1059338
+             for n, dx in zip(count, dxs)]
+    ax.plot(dxs, crack, "k:", marker=".",
+            label="(fragments >= 1 g) x one crack layer rho h w dx")
     ax.set_title("(d) dust (failed + single particles)", fontsize=9)
     ax = axes[1, 1]
     panel(ax, "separation_us", "time [us]", name="first separation")
@@ -312,6 +328,8 @@ def plot(groups, path):
     ax.set_title("(e) first failure, first separation, last change of the count", fontsize=9)
     ax = axes[1, 2]
     panel(ax, "lattice_symmetric", "lattice-symmetric fraction (>= 1 g)")
+    panel(ax, "lattice_random_p95", "lattice-symmetric fraction (>= 1 g)", colour="C7",
+          marker="v", name="same masses at random angles: 95th percentile")
     ax2 = ax.twinx()
     ring = np.array([_stats([r["ring_mass_g"] for r in groups[dx]])[0]
                      for dx in sorted(groups, reverse=True)])
@@ -319,7 +337,7 @@ def plot(groups, path):
              label="ring mass error [%] (right)")
     ax2.set_ylim(-1, 1)
     ax2.set_ylabel("ring mass / 105.934 g - 1 [%]")
-    ax2.legend(fontsize=7, loc="upper right")
+    ax2.legend(fontsize=7, loc="center right")
     ax.set_ylim(-0.05, 1.0)
     ax.set_title("(f) lattice symmetry (compare/lattice_symmetry.py), ring mass", fontsize=9)
     for ax in axes.flat:
@@ -329,7 +347,7 @@ def plot(groups, path):
         ax.legend(fontsize=7, loc="best")
     n = {dx: len(r) for dx, r in groups.items()}
     fig.suptitle("Default 1:1 ring (cases/ring_1x1.prm, 120 us) against dx; seeds per dx: "
-                 + ", ".join(f"{dx * 1e3:g} mm: {k}" for dx, k in n.items()), fontsize=10)
+                 + ", ".join(f"{mm(dx)} mm: {k}" for dx, k in n.items()), fontsize=10)
     fig.tight_layout()
     _replace(path, lambda p: fig.savefig(p, dpi=100))
     plt.close(fig)
@@ -338,7 +356,7 @@ def plot(groups, path):
 def plot_masses(groups, path):
     """N(mass >= m) per dx, mean over the seeds and min-max band (study_report's drawing)."""
     import numpy as np
-    curves = [(f"dx {dx * 1e3:g} mm", [{"masses": np.array(r["masses"])} for r in results])
+    curves = [(f"dx {mm(dx)} mm", [{"masses": np.array(r["masses"])} for r in results])
               for dx, results in groups.items()]
     study_report._plot_masses({"1:1 ring, 120 us": curves}, ["1:1 ring, 120 us"], path)
 
