@@ -118,6 +118,16 @@ std::array<Tensor3, kPoints> velocity_gradients(const HexGeometry& g, const Node
   return l;
 }
 
+PointRates rates_and_spins(const HexGeometry& g, const NodeVectors& v) {
+  const std::array<Tensor3, kPoints> l = velocity_gradients(g, v);
+  PointRates r;
+  for (int q = 0; q < g.points; ++q) {
+    r.rate[q] = 0.5 * (l[q] + l[q].transpose());
+    r.spin[q] = 0.5 * (l[q] - l[q].transpose());
+  }
+  return r;
+}
+
 double apply_mean_dilatation(const HexGeometry& g, std::array<Tensor3, kPoints>& rate) {
   double dilatation = 0;
   for (int q = 0; q < g.points; ++q) dilatation += g.volume_weight[q] * rate[q].trace();

@@ -59,6 +59,15 @@ HourglassForces hourglass_forces(const HexGeometry& g, const NodeVectors& x, con
 /// Velocity gradients L_q = sum_v v_v (x) grad N_v at the Gauss points [1/s].
 std::array<Tensor3, kPoints> velocity_gradients(const HexGeometry& g, const NodeVectors& v);
 
+/// The rate of deformation D_q = sym(L_q) and the spin W_q = skew(L_q) at the Gauss points
+/// [1/s], from the velocity gradients of v. (Formed from a copy of L: written in place,
+/// D = 0.5 (D + D^T) reads the half-written D through Eigen's lazy transpose, so D comes out
+/// unsymmetric, holding part of the spin; docs/fem.md, "Energy".)
+struct PointRates {
+  std::array<Tensor3, kPoints> rate, spin;
+};
+PointRates rates_and_spins(const HexGeometry& g, const NodeVectors& v);
+
 /// Replaces the volumetric part of each rate of deformation by the element's average
 /// (1/V) sum_q w_q det J_q tr D_q (mean dilatation). Returns that average [1/s].
 double apply_mean_dilatation(const HexGeometry& g, std::array<Tensor3, kPoints>& rate);

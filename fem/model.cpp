@@ -107,6 +107,18 @@ void ExplicitModel::setup(const MeshData& mesh, Vector3 initial_velocity) {
   compute_forces(false, 0.0);
 }
 
+void ExplicitModel::set_initial_velocity(const std::function<Vector3(const Vector3& x)>& v) {
+  if (steps_ > 0) throw std::logic_error("fem: set_initial_velocity after the first step");
+  for (const Element& e : elements_) {
+    const NodeVectors x = gather(reference_, e);
+    for (int a = 0; a < kNodes; ++a) {
+      const Vector3 velocity = v(x[a]);
+      for (int d = 0; d < 3; ++d) velocity_.local_element(e.dofs[3 * a + d]) = velocity[d];
+    }
+  }
+  velocity_.update_ghost_values();
+}
+
 void ExplicitModel::create_mesh(const MeshData& mesh) {
   std::vector<Point<3>> vertices;
   for (const Vector3& x : mesh.vertices) vertices.emplace_back(x[0], x[1], x[2]);
@@ -360,15 +372,11 @@ double ExplicitModel::update_element(Element& e, double dt) {
       erode(e, true);
       return std::numeric_limits<double>::infinity();
     }
-    std::array<Tensor3, kPoints> rate = velocity_gradients(mid, v), spin;
-    for (int q = 0; q < points_; ++q) {
-      spin[q] = 0.5 * (rate[q] - rate[q].transpose());
-      rate[q] = 0.5 * (rate[q] + rate[q].transpose());
-    }
-    dilatation = apply_mean_dilatation(mid, rate);
+    PointRates k = rates_and_spins(mid, v);
+    dilatation = apply_mean_dilatation(mid, k.rate);
     {
       ScopedTimer timer(profile_.material_update);
-      advance_points(e, mid, rate, spin, dilatation, e.mass / now.volume, l, dt);
+      advance_points(e, mid, k.rate, k.spin, dilatation, e.mass / now.volume, l, dt);
     }
     if (e.eroded) return std::numeric_limits<double>::infinity();
   }
@@ -543,14 +551,16 @@ double ExplicitModel::first_erosion_time() const {
 
 void ExplicitModel::update_whole_step_velocity() const {
   // The leapfrog velocities live at half steps; energies and histories are taken at the whole
-  // step t^{n+1} (where the positions, stresses and work are), v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}.
-  // Without this the kinetic energy lags by dt/2 and the energy balance errs by O(dt).
+  // step t^{n+1} (where the positions, stresses and work are), v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}
+  // with dt = t^{n+1} - t^n, the step just taken (t^{n+1/2} is its middle; at t = 0, v^0).
+  // Without this the kinetic energy lags by dt/2 and the energy balance errs by O(dt); with the
+  // next step's dt it erred by O(dt) where the step changes (docs/fem.md, "Energy").
   whole_step_velocity_.reinit(velocity_, true);
   for (unsigned i = 0; i < velocity_.locally_owned_size(); ++i) {
     const double a = (external_force_.local_element(i) - internal_force_.local_element(i)) /
                      mass_.local_element(i);
     whole_step_velocity_.local_element(i) =
-        velocity_.local_element(i) + 0.5 * stable_time_step_ * a;
+        velocity_.local_element(i) + 0.5 * previous_time_step_ * a;
   }
   whole_step_velocity_.update_ghost_values();
 }

@@ -147,6 +147,10 @@ class ExplicitModel {
   /// each face's current axial projection (the products' load recorded by the SPH ring on its
   /// charge, docs/fem.md "Loading (c)").
   void set_end_pressure(EndPressure end_pressure) { end_pressure_ = std::move(end_pressure); }
+  /// Gives every node the velocity v(X) at its initial position X (a rigid spin, say, which the
+  /// constructor's uniform velocity cannot give). Before the first step only (std::logic_error
+  /// after it).
+  void set_initial_velocity(const std::function<Vector3(const Vector3& x)>& v);
   /// The recorded ring load (shared_materials/ring_load_table.hpp): each node of a live element
   /// receives its share of the element's mass (the lumped row sum) times g, g the mean over the
   /// recording's cells weighted by their shares of the element's initial (r, z) extent, radial

@@ -4,6 +4,10 @@
 add_executable(ringfrag-fem-tests test_hexahedron.cpp test_erosion.cpp)
 target_link_libraries(ringfrag-fem-tests PRIVATE ringfrag_hexahedron GTest::gtest_main)
 gtest_discover_tests(ringfrag-fem-tests DISCOVERY_TIMEOUT 60)
+# The explicit model itself (deal.II, one MPI rank) on a few elements: the energy balance.
+add_executable(ringfrag-fem-model-tests test_energy_balance.cpp)
+target_link_libraries(ringfrag-fem-model-tests PRIVATE ringfrag_fem GTest::gtest)
+gtest_discover_tests(ringfrag-fem-model-tests TEST_PREFIX "fem." DISCOVERY_TIMEOUT 60)
 
 function(ringfrag_fem_check name script)
   add_test(NAME fem.${name}

@@ -77,14 +77,42 @@ TEST(Hexahedron, UniformStressGivesTheTractionOnEachFace) {
   EXPECT_LT((face - sigma * Vector3(6, 0, 0)).norm(), 1e-12);
 }
 
+TEST(Hexahedron, RigidRotationHasNoRateOfDeformationAndItsAngularVelocityAsSpin) {
+  // v = omega x x + v0 on a distorted element: D = 0 and W = [omega]_x, W_ij = -eps_ijk omega_k,
+  // at every point. (Formed in place, D = 0.5 (D + D^T) gave D_ij = W_ij / 2 for i < j.)
+  const NodeVectors x = distorted();
+  const Vector3 omega(3.0, -2.0, 5.0);
+  NodeVectors v;
+  for (int a = 0; a < kNodes; ++a) v[a] = omega.cross(x[a]) + Vector3(1, 2, 3);
+  Tensor3 spin;
+  spin << 0, -omega[2], omega[1], omega[2], 0, -omega[0], -omega[1], omega[0], 0;
+  const PointRates r = rates_and_spins(hex_geometry(x), v);
+  for (int q = 0; q < kPoints; ++q) {
+    EXPECT_LT(r.rate[q].norm(), 1e-12);
+    EXPECT_LT((r.spin[q] - spin).norm(), 1e-12);
+  }
+}
+
+TEST(Hexahedron, RateAndSpinAreTheSymmetricAndSkewPartsOfTheGradient) {
+  const NodeVectors x = distorted();
+  const LinearField field(x);
+  const Tensor3& l = field.gradient;
+  const PointRates r = rates_and_spins(hex_geometry(x), field.velocity);
+  for (int q = 0; q < kPoints; ++q) {
+    EXPECT_EQ((r.rate[q] - r.rate[q].transpose()).norm(), 0.0);
+    EXPECT_EQ((r.spin[q] + r.spin[q].transpose()).norm(), 0.0);
+    EXPECT_LT((r.rate[q] - 0.5 * (l + l.transpose())).norm(), 1e-12);
+    EXPECT_LT((r.spin[q] - 0.5 * (l - l.transpose())).norm(), 1e-12);
+  }
+}
+
 TEST(Hexahedron, MeanDilatationRateIsTheVolumeRateAndItsForcesAreItsWorkConjugate) {
   const NodeVectors x = distorted();
   NodeVectors v;
   for (int a = 0; a < kNodes; ++a)  // a non-linear field: the trace differs between points
     v[a] = Vector3(std::sin(1.0 + a), std::cos(2.0 * a), 0.3 * a * a - 1.0);
   const HexGeometry g = hex_geometry(x);
-  std::array<Tensor3, kPoints> l = velocity_gradients(g, v), rate;
-  for (int q = 0; q < kPoints; ++q) rate[q] = 0.5 * (l[q] + l[q].transpose());
+  std::array<Tensor3, kPoints> rate = rates_and_spins(g, v).rate;  // as the model forms it
   const double dilatation = apply_mean_dilatation(g, rate);
   // dV/dt by finite differences of the volume along the nodal velocities.
   const double eps = 1e-7;
@@ -111,6 +139,11 @@ TEST(Hexahedron, MeanDilatationRateIsTheVolumeRateAndItsForcesAreItsWorkConjugat
   for (int q = 0; q < kPoints; ++q)
     deviatoric += g.volume_weight[q] * contract(deviator(stress[q]), rate[q]);
   EXPECT_NEAR(nodal, deviatoric + mean_stress * dilatation, 1e-10 * std::fabs(nodal));
+  // ... which is the stress power the model books in the internal energy, sum_q w_q det J_q
+  // sigma_q : D_bar_q, with the points' own mean stresses.
+  double booked = 0;
+  for (int q = 0; q < kPoints; ++q) booked += g.volume_weight[q] * contract(stress[q], rate[q]);
+  EXPECT_NEAR(nodal, booked, 1e-10 * std::fabs(nodal));
 }
 
 TEST(Hexahedron, CharacteristicLengthAndFaceAreaOfACube) {
