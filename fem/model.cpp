@@ -394,7 +394,7 @@ double ExplicitModel::update_element(Element& e, double dt) {
   }
   apply_bore_pressure(e, x);
   if (end_pressure_) apply_end_pressure(e, x);
-  if (recorded_load_) apply_recorded_load(&e - elements_.data(), x);
+  if (recorded_load_) apply_recorded_load(e, x);
   // Critical step of the element with bulk viscosity (LS-DYNA theory manual, solids):
   // dt = l / (Q + sqrt(Q^2 + c^2)), Q = Q1 c + Q2 l |tr D| in compression.
   const double c = e.sound_speed;
@@ -492,16 +492,14 @@ void ExplicitModel::apply_end_pressure(const Element& e, const NodeVectors& x) {
 
 void ExplicitModel::set_recorded_load(std::shared_ptr<const RecordedRingLoad> load) {
   recorded_load_ = std::move(load);
-  load_shares_.clear();
-  for (const Element& e : elements_) {
+  for (Element& e : elements_) {
     const auto& [r_lo, r_hi, z_lo, z_hi] = e.initial_extent;
-    load_shares_.push_back(recorded_load_->overlap(r_lo, r_hi, z_lo, z_hi));
+    e.load_shares = recorded_load_->overlap(r_lo, r_hi, z_lo, z_hi);
   }
 }
 
-void ExplicitModel::apply_recorded_load(std::size_t element, const NodeVectors& x) {
-  const Element& e = elements_[element];
-  const RingLoadSample g = recorded_load_->acceleration(time_, load_shares_[element]);
+void ExplicitModel::apply_recorded_load(const Element& e, const NodeVectors& x) {
+  const RingLoadSample g = recorded_load_->acceleration(time_, e.load_shares);
   for (int a = 0; a < kNodes; ++a) {
     const Vector3 force =
         e.node_mass[a] * (g.radial * radial_unit(x[a]) + g.axial * Vector3::UnitZ());

@@ -206,9 +206,8 @@ class ExplicitModel {
   SurfacePressure bore_pressure_;
   EndPressure end_pressure_;  ///< none: free end faces
   void apply_end_pressure(const Element& e, const NodeVectors& x);
-  std::shared_ptr<const RecordedRingLoad> recorded_load_;               ///< none: no body load
-  std::vector<std::vector<RecordedRingLoad::CellWeight>> load_shares_;  ///< per element
-  void apply_recorded_load(std::size_t element, const NodeVectors& x);
+  std::shared_ptr<const RecordedRingLoad> recorded_load_;  ///< none: no body load
+  void apply_recorded_load(const Element& e, const NodeVectors& x);
 
   dealii::parallel::distributed::Triangulation<3> triangulation_;
   dealii::FESystem<3> fe_;
@@ -231,6 +230,8 @@ class ExplicitModel {
     std::array<double, kPoints> point_mass;  ///< rho0 w_q det J0_q [kg]
     std::array<double, kNodes> node_mass;  ///< the element's share of each node's lumped mass [kg]
     std::array<double, 4> initial_extent;  ///< r_min, r_max, z_min, z_max of the nodes at t = 0 [m]
+    /// The recorded load's cells this element's material started in, with their shares.
+    std::vector<RecordedRingLoad::CellWeight> load_shares;
     std::array<MaterialState, kPoints> state;
     std::array<Tensor3, kPoints> stress;        ///< Cauchy stress incl. bulk viscosity [Pa]
     std::array<double, kPoints> energy;         ///< specific internal energy [J/kg]

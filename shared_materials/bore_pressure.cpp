@@ -53,9 +53,15 @@ class NoBorePressure : public BoreLoading {
   double pressure(double, double, double) const override { return 0.0; }
 };
 
-/// The file named by `scope/entry`: absolute, or relative to the case file's folder, so that a
-/// case and its tables move together.
-std::string table_path(const Scope& scope, const std::string& entry) {
+/// The file named by `scope/entry`, which `scope/setting = value` needs: absolute, or relative to
+/// the case file's folder, so that a case and its tables move together. A missing entry is an
+/// InputError naming both entries and what the file holds (`holds`).
+std::string table_path(const Scope& scope, const std::string& entry, const std::string& setting,
+                       const std::string& value, const std::string& holds) {
+  if (!scope.has(entry)) {
+    throw InputError("'" + scope.path(entry) + "' is needed with '" + scope.path(setting) + " = " +
+                     value + "' (" + holds + ")");
+  }
   namespace fs = std::filesystem;
   fs::path file = scope.get_string(entry, "");
   const std::string& origin = scope.parameters().origin();
@@ -76,24 +82,18 @@ std::unique_ptr<BoreLoading> make_bore_pressure(const Scope& scope, double defau
         BorePressure::from_parameters(scope, default_radius, default_initiation_z));
   }
   if (loading == 2) return std::make_unique<NoBorePressure>();  // make_recorded_load's field
-  if (!scope.has("table file")) {
-    throw InputError("'" + scope.path("table file") + "' is needed with '" + scope.path("loading") +
-                     " = table' (a CSV 'time_s,z_m,pressure_pa', such as "
-                     "the bore_pressure.csv of an SPH 'ring' run)");
-  }
-  return std::make_unique<TabulatedBorePressure>(
-      TabulatedBorePressure::from_file(table_path(scope, "table file")));
+  return std::make_unique<TabulatedBorePressure>(TabulatedBorePressure::from_file(
+      table_path(scope, "table file", "loading", "table",
+                 "a CSV 'time_s,z_m,pressure_pa', such as the bore_pressure.csv of an SPH "
+                 "'ring' run")));
 }
 
 std::shared_ptr<const RecordedRingLoad> make_recorded_load(const Scope& scope) {
   if (scope.get_string("loading", "analytic") != "recorded load") return nullptr;
-  if (!scope.has("load file")) {
-    throw InputError("'" + scope.path("load file") + "' is needed with '" + scope.path("loading") +
-                     " = recorded load' (a CSV 'time_s,r0_m,z0_m,radial_m_s2,axial_m_s2', such "
-                     "as the ring_load.csv of an SPH 'ring' run)");
-  }
-  return std::make_shared<RecordedRingLoad>(
-      RecordedRingLoad::from_file(table_path(scope, "load file")));
+  return std::make_shared<RecordedRingLoad>(RecordedRingLoad::from_file(
+      table_path(scope, "load file", "loading", "recorded load",
+                 "a CSV 'time_s,r0_m,z0_m,radial_m_s2,axial_m_s2', such as the ring_load.csv of "
+                 "an SPH 'ring' run")));
 }
 
 EndLoading make_end_pressure(const Scope& scope) {
@@ -101,13 +101,11 @@ EndLoading make_end_pressure(const Scope& scope) {
   if (select_by_name(scope.path("end loading"), loading, {"none", "table"}) == 0) return {};
   EndLoading end;
   for (const char* name : {"end table lower", "end table upper"}) {
-    if (!scope.has(name)) {
-      throw InputError("'" + scope.path(name) + "' is needed with '" + scope.path("end loading") +
-                       " = table' (a CSV 'time_s,r_m,pressure_pa', such as the "
-                       "end_pressure_lower.csv / end_pressure_upper.csv of an SPH 'ring' run)");
-    }
-    auto table = std::make_shared<TabulatedBorePressure>(
-        TabulatedBorePressure::from_file(table_path(scope, name), "r_m"));
+    auto table = std::make_shared<TabulatedBorePressure>(TabulatedBorePressure::from_file(
+        table_path(scope, name, "end loading", "table",
+                   "a CSV 'time_s,r_m,pressure_pa', such as the end_pressure_lower.csv / "
+                   "end_pressure_upper.csv of an SPH 'ring' run"),
+        "r_m"));
     (name == std::string("end table lower") ? end.lower : end.upper) = table;
   }
   return end;

@@ -44,25 +44,32 @@ std::vector<std::pair<std::size_t, double>> overlaps(const std::vector<double>& 
   return out;
 }
 
-/// The rows of a table being read: the first time's cells set the grid the others must repeat.
+/// A table being read, line by line: the header, then rows of five numbers; the first time's
+/// cells set the grid the others must repeat.
 class RowReader {
  public:
   explicit RowReader(const std::string& origin) : origin_(origin) {}
-  void row(const double v[5], int line) {
+  /// One line without its white space, neither blank nor a comment, at line number `line`.
+  void line(const std::string& text, int line) {
     line_ = line;
-    if (times_.empty() || v[0] != times_.back()) start_time(v[0]);
-    if (times_.size() == 1) {
-      cells_.push_back({v[1], v[2]});
-    } else if (column_ >= cells_.size() || !same_cell(cells_[column_], v[1], v[2])) {
-      fail("the cell (" + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
-           ") is not the one expected at this position of the time's rows (as at the first time)");
+    if (!header_seen_) {
+      if (text != kHeader) {
+        fail("expected the header '" + std::string(kHeader) + "', found '" + text + "'");
+      }
+      header_seen_ = true;
+      return;
     }
-    values_.push_back(v[3]);
-    values_.push_back(v[4]);
-    ++column_;
+    const std::vector<std::string> fields = table_text::split_commas(text);
+    if (fields.size() != 5) fail("expected 5 values, found " + std::to_string(fields.size()));
+    double v[5];
+    for (int k = 0; k < 5; ++k) {
+      if (!parse_finite_number(fields[k], v[k])) fail("'" + fields[k] + "' is not a finite number");
+    }
+    row(v);
   }
   RecordedRingLoad finish(int line) {
     line_ = line;
+    if (!header_seen_) throw InputError(origin_ + ": no header line '" + kHeader + "'");
     if (times_.empty()) fail("no data rows after the header");
     if (column_ != cells_.size()) fail("the last time has fewer cells than the first");
     std::vector<double> r0, z0;
@@ -80,13 +87,25 @@ class RowReader {
     }
     return RecordedRingLoad(std::move(times_), std::move(r0), std::move(z0), std::move(values_));
   }
+
+ private:
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(origin_ + ":" + std::to_string(line_) + ": " + what +
                      " (recorded ring load: header '" + kHeader +
                      "', rows sorted by time, the same cells at every time)");
   }
-
- private:
+  void row(const double v[5]) {
+    if (times_.empty() || v[0] != times_.back()) start_time(v[0]);
+    if (times_.size() == 1) {
+      cells_.push_back({v[1], v[2]});
+    } else if (column_ >= cells_.size() || !same_cell(cells_[column_], v[1], v[2])) {
+      fail("the cell (" + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+           ") is not the one expected at this position of the time's rows (as at the first time)");
+    }
+    values_.push_back(v[3]);
+    values_.push_back(v[4]);
+    ++column_;
+  }
   void start_time(double t) {
     if (!times_.empty() && !(t > times_.back())) fail("time_s decreases");
     if (times_.size() > 1 && column_ != cells_.size())
@@ -100,6 +119,7 @@ class RowReader {
   }
   std::string origin_;
   int line_ = 0;
+  bool header_seen_ = false;
   std::vector<double> times_, values_;
   std::vector<std::pair<double, double>> cells_;
   std::size_t column_ = 0;
@@ -130,34 +150,11 @@ RecordedRingLoad RecordedRingLoad::from_stream(std::istream& in, const std::stri
   RowReader reader(origin);
   std::string raw;
   int line_number = 0;
-  bool header_seen = false;
   while (std::getline(in, raw)) {
     ++line_number;
     const std::string line = table_text::without_spaces(raw);
-    if (line.empty() || line[0] == '#') continue;
-    if (!header_seen) {
-      if (line != kHeader) {
-        throw InputError(origin + ":" + std::to_string(line_number) + ": expected the header '" +
-                         kHeader + "', found '" + line + "'");
-      }
-      header_seen = true;
-      continue;
-    }
-    const std::vector<std::string> fields = table_text::split_commas(line);
-    double v[5];
-    if (fields.size() != 5) {
-      throw InputError(origin + ":" + std::to_string(line_number) + ": expected 5 values, found " +
-                       std::to_string(fields.size()));
-    }
-    for (int k = 0; k < 5; ++k) {
-      if (!parse_finite_number(fields[k], v[k])) {
-        throw InputError(origin + ":" + std::to_string(line_number) + ": '" + fields[k] +
-                         "' is not a finite number");
-      }
-    }
-    reader.row(v, line_number);
+    if (!line.empty() && line[0] != '#') reader.line(line, line_number);
   }
-  if (!header_seen) throw InputError(origin + ": no header line '" + std::string(kHeader) + "'");
   return reader.finish(line_number);
 }
 

@@ -86,8 +86,7 @@ void Simulation<dim>::initialise() {
   rebuild_neighbours();
   select_neighbours();
   compute_forces();
-  apply_surface_pressure();
-  apply_body_acceleration();
+  apply_loads();
 }
 
 template <int dim>
@@ -164,8 +163,7 @@ void Simulation<dim>::step(double dt) {
 
   start = Clock::now();
   compute_forces();  // 7.
-  apply_surface_pressure();
-  apply_body_acceleration();
+  apply_loads();
   profile_.pair_loops += seconds_since(start);
 
   start = Clock::now();
@@ -616,22 +614,27 @@ std::vector<Vec<dim>> Simulation<dim>::pair_forces(Role from, Role on) const {
 }
 
 template <int dim>
-void Simulation<dim>::apply_surface_pressure() {
-  if (!boundaries_.surface_pressure) return;
-  for (std::size_t a = 0; a < p_.n_real; ++a) {
-    if (!p_.active[a] || p_.surface_area[a] <= 0) continue;
+Vec<dim> Simulation<dim>::load_acceleration(std::size_t a) const {
+  Vec<dim> g = Vec<dim>::Zero();
+  if (boundaries_.surface_pressure && p_.surface_area[a] > 0) {
     const double force = boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a];
-    p_.acceleration[a] -= (force / p_.mass[a]) * p_.surface_normal[a];  // pushes against n
+    g -= (force / p_.mass[a]) * p_.surface_normal[a];  // pushes against n
   }
+  if (boundaries_.body_acceleration)
+    g += boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
+  return g;
 }
 
 template <int dim>
-void Simulation<dim>::apply_body_acceleration() {
-  if (!boundaries_.body_acceleration) return;
+bool Simulation<dim>::has_loads() const {
+  return boundaries_.surface_pressure || boundaries_.body_acceleration;
+}
+
+template <int dim>
+void Simulation<dim>::apply_loads() {
+  if (!has_loads()) return;
   for (std::size_t a = 0; a < p_.n_real; ++a) {
-    if (p_.active[a])
-      p_.acceleration[a] +=
-          boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
+    if (p_.active[a]) p_.acceleration[a] += load_acceleration(a);
   }
 }
 
@@ -639,19 +642,11 @@ template <int dim>
 double Simulation<dim>::load_work(double half_dt) const {
   // The work of the loads over one half kick v -> v + half_dt a, with the velocity's mean over
   // it: exactly the kinetic energy the loads alone would give (velocity Verlet).
-  if (!boundaries_.surface_pressure && !boundaries_.body_acceleration) return 0.0;
+  if (!has_loads()) return 0.0;
   double work = 0;
   for (std::size_t a = 0; a < p_.n_real; ++a) {
     if (!p_.active[a] || p_.fixed[a]) continue;
-    Vec<dim> force = Vec<dim>::Zero();
-    if (boundaries_.surface_pressure && p_.surface_area[a] > 0) {
-      force -= boundaries_.surface_pressure(time_, p_.position[a]) * p_.surface_area[a] *
-               p_.surface_normal[a];
-    }
-    if (boundaries_.body_acceleration) {
-      force +=
-          p_.mass[a] * boundaries_.body_acceleration(time_, p_.initial_position[a], p_.position[a]);
-    }
+    const Vec<dim> force = p_.mass[a] * load_acceleration(a);
     work += half_dt * force.dot(p_.velocity[a] + 0.5 * half_dt * p_.acceleration[a]);
   }
   return work;

@@ -249,9 +249,13 @@ class Simulation {
   /// Appends particle a's FailureRecord: called in the material update at the step a failed,
   /// with that step's seam output, before a's stress is overwritten.
   void record_failure(std::size_t a, const StressUpdate& update);
-  void apply_surface_pressure();
-  void apply_body_acceleration();
-  /// The work of the surface pressure and the body acceleration over a half kick [J].
+  /// The acceleration of particle a by the loads of the boundaries (the surface pressure, the
+  /// body acceleration) at the current time and position [m/s^2].
+  Vec<dim> load_acceleration(std::size_t a) const;
+  bool has_loads() const;
+  /// Adds load_acceleration to every active particle's acceleration.
+  void apply_loads();
+  /// The work of the loads over a half kick [J].
   double load_work(double half_dt) const;
   /// Periodic wrap of the positions; particles outside the domain box are removed.
   void wrap_and_remove_escaped();

@@ -13,6 +13,7 @@
 #include "run_support/ring_dimensions.hpp"
 #include "shared_materials/bore_pressure.hpp"
 #include "shared_materials/ring_load_table.hpp"
+#include "sph/diagnostics.hpp"
 #include "sph/scene_outputs.hpp"
 #include "sph/scene_registry.hpp"
 #include "sph/scenes/ring_layout.hpp"
@@ -158,9 +159,8 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   // shares of it, so the recorded force lands on the same material at any replay dx.
   if (const auto load = make_recorded_load(Scope(p, "bore"))) {
     s.boundaries.surface_pressure = nullptr;
-    const double dr = (d.outer_radius - d.inner_radius) /
-                      std::max(1L, std::lround((d.outer_radius - d.inner_radius) / dx));
-    const double dz = d.height / std::max(1L, std::lround(d.height / dx));
+    const SectionCells layers = section_cells(d.inner_radius, d.outer_radius, d.height, dx);
+    const double dr = layers.r_width, dz = layers.z_width;
     s.boundaries.body_acceleration = [load, dr, dz](double t, const Vec<3>& x0, const Vec<3>& x) {
       const double r0 = std::hypot(x0[0], x0[1]);
       const RingLoadSample g = load->acceleration(
