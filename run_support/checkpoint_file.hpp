@@ -28,8 +28,9 @@ class Parameters;
 /// Raised with every change of what a checkpoint holds; older files are then refused.
 /// 2: SPH profile with particle-steps; 3: the drivers store their outputs one by one;
 /// 4: MaterialState holds the damage model's variables (damage_variables, two doubles) where it
-/// held the DRf onset work (one double).
-constexpr std::uint32_t kCheckpointFormat = 7;
+/// held the DRf onset work (one double). 8: SPH particles carry the total-Lagrangian bond
+/// fields (reference volume and h, bond reach, bonded flag, F, P K^-T).
+constexpr std::uint32_t kCheckpointFormat = 8;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {

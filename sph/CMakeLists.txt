@@ -36,6 +36,7 @@ endif()
 add_library(ringfrag_sph_archive STATIC
   simulation.cpp
   pair_sums.cpp
+  total_lagrangian.cpp
   checkpoint.cpp
   kernel.cpp
   fragments.cpp

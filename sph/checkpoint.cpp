@@ -18,7 +18,7 @@ namespace ringfrag::sph {
 
 template <int dim>
 void transfer(Archive& a, Particles<dim>& p) {
-  static_assert(sizeof(Particles<dim>) == 24 * sizeof(std::vector<double>) + sizeof(std::size_t),
+  static_assert(sizeof(Particles<dim>) == 30 * sizeof(std::vector<double>) + sizeof(std::size_t),
                 "Particles changed: update transfer(Archive&, Particles&) in sph/checkpoint.cpp");
   a.io(p.position);
   a.io(p.velocity);
@@ -44,6 +44,12 @@ void transfer(Archive& a, Particles<dim>& p) {
   a.io(p.surface_area);
   a.io(p.surface_normal);
   a.io(p.initial_position);
+  a.io(p.reference_volume);
+  a.io(p.reference_smoothing_length);
+  a.io(p.bond_reach);
+  a.io(p.bonded);
+  a.io(p.deformation_gradient);
+  a.io(p.bond_stress);
   std::uint64_t n_real = p.n_real;
   a.io(n_real);
   p.n_real = n_real;
@@ -99,6 +105,8 @@ void Simulation<dim>::transfer(Archive& a) {
   // stress_over_rho2_, pressure_over_rho2_, has_artificial_stress_, the per-particle viscosity
   // coefficients. Fixed by the case: materials_, numerics_, boundaries_, settings_, kernel_.
   // uniform_fluid_ follows from the candidates (set at their build; recomputed on loading).
+  // The bonds (bonds_, bond_density_, torn_) are rebuilt every step from the particles' bond
+  // fields; hourglass_acceleration_ is stored (the next step's first half kick reads it).
   a.io(p_);
   search_.transfer(a);
   a.io(max_mu_);
@@ -109,6 +117,8 @@ void Simulation<dim>::transfer(Archive& a) {
   a.io(steps_);
   a.io(removed_energy_);
   a.io(external_work_);
+  a.io(hourglass_work_);
+  a.io(hourglass_acceleration_);
   a.io(profile_);
   a.io(failures_);
   if (decomposition_) {  // distributed runs only: a serial checkpoint is as before

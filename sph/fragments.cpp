@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "sph/total_lagrangian.hpp"
+
 namespace ringfrag::sph {
 namespace {
 
@@ -31,8 +33,14 @@ FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<
     if (!intact_ring(p, a)) continue;
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
       std::size_t b = search[k];
+      const double support = p.smoothing_length[a] + p.smoothing_length[b];  // 2 h_ab
       if (b >= n) b = static_cast<std::size_t>(p.ghost_source[b]);  // periodic image
       if (!intact_ring(p, b)) continue;
+      // Bonded particles hold together by their bonds, the others within the kernel support
+      // (the lists reach further for a particle with stretched bonds).
+      const bool linked = p.bonded[a] && p.bonded[b] ? bonded_pair(p, a, b)
+                                                     : search.distance2(k) < support * support;
+      if (!linked) continue;
       const std::size_t ra = find_root(parent, a), rb = find_root(parent, b);
       if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
     }

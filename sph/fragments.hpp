@@ -6,6 +6,8 @@
 // body. A crack is a layer of failed particles; once its faces are further apart than the
 // support, the pieces count separately. The count therefore settles as the pieces fly apart:
 // the run's end time must be late enough that it no longer changes (the history records it).
+// Particles of a total-Lagrangian material (sph/total_lagrangian.hpp) are linked by their
+// bonds instead: a crack is where the bonds are broken, whatever the distance across it.
 // Failed ring particles are "dust"; so are intact particles in groups smaller than
 // `min_particles` (default 2).
 #pragma once

@@ -16,6 +16,10 @@
 // the caller) the order depends only on which particles are candidates: sums over the lists do
 // not depend on the thread count, on the particles' storage order (cell sorting), or on how the
 // particles are split between MPI ranks (docs/sph.md, "Distributed runs").
+// "h" in the cutoffs above is the particle's search radius, Particles::search_radius: its
+// smoothing length h, or more for a particle with stretched total-Lagrangian bonds (they must
+// stay neighbours, sph/total_lagrangian.hpp). h_ab written for the kernel is from h itself; a
+// pair beyond 2 h_ab has a zero kernel gradient.
 #pragma once
 
 #include <algorithm>
@@ -80,7 +84,8 @@ class NeighbourSearch {
     distance2_.resize(candidates_.size());
     end_.assign(offset_.begin(), offset_.end() - 1);
     built_position_.assign(p.position.begin(), p.position.begin() + n);
-    built_smoothing_.assign(p.smoothing_length.begin(), p.smoothing_length.begin() + n);
+    built_smoothing_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) built_smoothing_[a] = p.search_radius(a);
   }
 
   /// Whether the candidates may miss a neighbour. A pair that is not a candidate was at least
@@ -95,7 +100,7 @@ class NeighbourSearch {
 #pragma omp parallel for reduction(max : worst)
     for (std::size_t a = 0; a < n; ++a) {
       if (!p.active[a]) continue;
-      const double growth = std::max(0.0, p.smoothing_length[a] - built_smoothing_[a]);
+      const double growth = std::max(0.0, p.search_radius(a) - built_smoothing_[a]);
       worst = std::max(worst, (p.position[a] - built_position_[a]).norm() + growth);
     }
     return worst > 0.5 * skin_;
@@ -117,9 +122,11 @@ class NeighbourSearch {
     // h of the active particles, -inf for removed ones: then 2 h_ab = h_a + h_b is -inf and the
     // pair fails the test support > 0, so the loop reads one array instead of two.
     selection_smoothing_.resize(p.size());
+    kernel_smoothing_.resize(p.size());
 #pragma omp parallel for
     for (std::size_t i = 0; i < p.size(); ++i) {
-      selection_smoothing_[i] = p.active[i] ? p.smoothing_length[i] : -INFINITY;
+      selection_smoothing_[i] = p.active[i] ? p.search_radius(i) : -INFINITY;
+      kernel_smoothing_[i] = p.smoothing_length[i];
     }
     const double* x = p.position.data()->data();
 #pragma omp parallel for schedule(dynamic, 256)
@@ -176,10 +183,11 @@ class NeighbourSearch {
   /// With_smoothing: h_ab of the kept ones to pair_smoothing too.
   template <bool with_smoothing>
   std::size_t select_of(std::size_t a, const double* x, double* pair_smoothing) {
-    const double* h = selection_smoothing_.data();
+    const double* h = selection_smoothing_.data();  // the search radii: the cutoff
+    const double* kh = kernel_smoothing_.data();     // the kernels' h: h_ab
     double xa[dim];
     for (int d = 0; d < dim; ++d) xa[d] = x[dim * a + d];
-    const double ha = h[a];
+    const double ha = h[a], ka = kh[a];
     std::size_t c = offset_[a], k = offset_[a];
     const std::size_t end = offset_[a + 1];
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -201,8 +209,10 @@ class NeighbourSearch {
       _mm256_mask_compressstoreu_epi32(&neighbours_[k], keep, b);
       _mm512_mask_compressstoreu_pd(&distance2_[k], keep, r2);
       if constexpr (with_smoothing) {
+        const __m512d kernel_h = _mm512_add_pd(_mm512_set1_pd(ka),
+                                               _mm512_mask_i32gather_pd(zero, 0xFF, b, kh, 8));
         _mm512_mask_compressstoreu_pd(&pair_smoothing[k], keep,
-                                      _mm512_mul_pd(_mm512_set1_pd(0.5), support));
+                                      _mm512_mul_pd(_mm512_set1_pd(0.5), kernel_h));
       }
       k += static_cast<std::size_t>(__builtin_popcount(keep));
     }
@@ -217,7 +227,7 @@ class NeighbourSearch {
       const double support = ha + h[b];  // 2 h_ab
       neighbours_[k] = b;
       distance2_[k] = r2;
-      if constexpr (with_smoothing) pair_smoothing[k] = 0.5 * support;
+      if constexpr (with_smoothing) pair_smoothing[k] = 0.5 * (ka + kh[b]);
       k += (r2 < support * support) & (support > 0);
     }
     return k;
@@ -229,7 +239,7 @@ class NeighbourSearch {
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!p.active[i]) continue;
       any = true;
-      h_max = std::max(h_max, p.smoothing_length[i]);
+      h_max = std::max(h_max, p.search_radius(i));
       lower = lower.cwiseMin(p.position[i]);
       upper = upper.cwiseMax(p.position[i]);
     }
@@ -264,7 +274,7 @@ class NeighbourSearch {
     sorted_smoothing_.resize(sorted_.size());
     for (std::size_t s = 0; s < sorted_.size(); ++s) {
       for (int d = 0; d < dim; ++d) sorted_coordinate_[d][s] = p.position[sorted_[s]][d];
-      sorted_smoothing_[s] = p.smoothing_length[sorted_[s]];
+      sorted_smoothing_[s] = p.search_radius(sorted_[s]);
     }
   }
 
@@ -317,7 +327,7 @@ class NeighbourSearch {
   std::size_t append_candidates(const Particles<dim>& p, std::size_t a,
                                 std::vector<std::uint32_t>& out, std::size_t used) const {
     const auto c = cell_coords(p.position[a]);
-    const double reach = p.smoothing_length[a] + skin_;
+    const double reach = p.search_radius(a) + skin_;
     const Vec<dim> xa = p.position[a];
     std::array<std::int64_t, 3> lo = {0, 0, 0}, hi = {0, 0, 0};
     for (int d = 0; d < dim; ++d) {
@@ -384,12 +394,14 @@ class NeighbourSearch {
   std::array<std::int64_t, 3> count_ = {1, 1, 1};
   std::vector<std::uint32_t> cell_start_, cell_of_, sorted_;
   std::array<std::vector<double>, dim> sorted_coordinate_;  ///< per axis, in cell order
-  std::vector<double> sorted_smoothing_;                    ///< h in cell order
+  std::vector<double> sorted_smoothing_;                    ///< search radius in cell order
   std::vector<std::size_t> offset_;  ///< candidates of a: [offset_[a], offset_[a+1])
   std::vector<std::size_t> end_;     ///< neighbours of a: [offset_[a], end_[a])
   std::vector<std::uint32_t> candidates_, neighbours_;
   std::vector<double> distance2_;            ///< per entry of neighbours_
-  std::vector<double> selection_smoothing_;  ///< h, or -inf for removed particles (select)
+  /// The search radius (Particles::search_radius), or -inf for removed particles (select)
+  std::vector<double> selection_smoothing_;
+  std::vector<double> kernel_smoothing_;  ///< h (select: h_ab of the kept pairs)
   std::vector<Vec<dim>> built_position_;     ///< real particles at the last build
   std::vector<double> built_smoothing_;
   std::vector<std::vector<std::uint32_t>> buffers_;  ///< per chunk, kept between builds

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -50,6 +51,19 @@ struct Particles {
   std::vector<double> surface_area;      ///< > 0 on a pressure-loaded surface [m^(dim-1)]
   std::vector<Vec<dim>> surface_normal;  ///< outward unit normal of the loaded surface
   std::vector<Vec<dim>> initial_position;  ///< where the scene put it [m] (failures.csv)
+  // Total-Lagrangian bonds (sph/total_lagrangian.hpp): two intact particles of one
+  // total-Lagrangian material are bonded when their initial places are within the initial
+  // support, |X_a - X_b| < h0_a + h0_b.
+  std::vector<double> reference_volume;            ///< V0 = m / rho at creation [m^3]
+  std::vector<double> reference_smoothing_length;  ///< h0, h at creation [m]
+  /// Half the longest current bond, with a margin (0 without bonds): the neighbour search
+  /// reaches max(h, bond_reach), so that every bond stays a neighbour however far it stretches [m]
+  std::vector<double> bond_reach;
+  std::vector<std::uint8_t> bonded;      ///< 1: intact particle of a total-Lagrangian material
+  std::vector<Tensor3> deformation_gradient;  ///< F of its bonds (identity without) [-]
+  /// P K^-T: the first Piola-Kirchhoff stress J sigma F^-T times the inverse transpose of the
+  /// bonds' kernel-gradient correction, what the bond forces read of each end [Pa]
+  std::vector<Tensor3> bond_stress;
 
   std::size_t n_real = 0;
   std::size_t size() const { return position.size(); }
@@ -82,6 +96,12 @@ struct Particles {
     surface_area.push_back(0);
     surface_normal.push_back(Vec<dim>::Zero());
     initial_position.push_back(x);
+    reference_volume.push_back(m / rho);
+    reference_smoothing_length.push_back(h);
+    bond_reach.push_back(0);
+    bonded.push_back(0);
+    deformation_gradient.push_back(Tensor3::Identity());
+    bond_stress.push_back(Tensor3::Zero());
     n_real = position.size();
   }
 
@@ -123,8 +143,12 @@ struct Particles {
     f(specific_energy), f(energy_rate), f(smoothing_length), f(pressure), f(sound_speed);
     f(stress), f(artificial_stress), f(velocity_gradient), f(history), f(material), f(role);
     f(id), f(active), f(fixed), f(ghost_source), f(surface_area), f(surface_normal);
-    f(initial_position);
+    f(initial_position), f(reference_volume), f(reference_smoothing_length), f(bond_reach);
+    f(bonded), f(deformation_gradient), f(bond_stress);
   }
+
+  /// How far the neighbour search reaches for particle i: h, or further for a stretched bond.
+  double search_radius(std::size_t i) const { return std::max(smoothing_length[i], bond_reach[i]); }
 
  private:
   void copy_from(const Particles<dim>& other, std::size_t from, std::size_t to) {
@@ -152,6 +176,12 @@ struct Particles {
     surface_area[to] = other.surface_area[from];
     surface_normal[to] = other.surface_normal[from];
     initial_position[to] = other.initial_position[from];
+    reference_volume[to] = other.reference_volume[from];
+    reference_smoothing_length[to] = other.reference_smoothing_length[from];
+    bond_reach[to] = other.bond_reach[from];
+    bonded[to] = other.bonded[from];
+    deformation_gradient[to] = other.deformation_gradient[from];
+    bond_stress[to] = other.bond_stress[from];
   }
 };
 

@@ -59,6 +59,18 @@ Simulation<dim>::Simulation(Particles<dim> particles,
   if (!(settings_.particle_spacing > 0)) {
     throw std::invalid_argument("Simulation: particle spacing must be positive");
   }
+  for (std::size_t m = 0; m < materials_.size(); ++m) {
+    if (!numerics_[m].total_lagrangian) continue;
+    if (!materials_[m]->hardening()) {
+      throw std::invalid_argument("Simulation: material " + materials_[m]->name() +
+                                  ": the total-Lagrangian formulation is for strength materials");
+    }
+    if (!boundaries_.periodic.empty()) {
+      throw std::invalid_argument(
+          "Simulation: total-Lagrangian bonds across periodic boundaries are not supported");
+    }
+    has_bonds_ = true;
+  }
 }
 
 template <int dim>
@@ -83,10 +95,42 @@ void Simulation<dim>::initialise() {
     p_.stress[a] = -p_.pressure[a] * Tensor3::Identity();
   }
   max_mu_.assign(p_.n_real, 0.0);
+  flag_bonded();
   rebuild_neighbours();
   select_neighbours();
+  build_bonds();
+  if (has_bonds_) {
+    for (std::size_t a = 0; a < p_.n_real; ++a) set_bond_stress(a);
+    refresh_ghosts(GhostUpdate::state);
+  }
   compute_forces();
   apply_loads();
+}
+
+template <int dim>
+void Simulation<dim>::flag_bonded() {
+  for (std::size_t a = 0; a < p_.n_real; ++a) {
+    p_.bonded[a] = numerics_[p_.material[a]].total_lagrangian && p_.active[a] &&
+                   !p_.history[a].failed;
+  }
+}
+
+template <int dim>
+void Simulation<dim>::build_bonds() {
+  if (has_bonds_)
+    bonds_.build(p_, search_, pair_gradient_.data(), first_boundary_ghost(), kernel_);
+}
+
+template <int dim>
+void Simulation<dim>::set_bond_stress(std::size_t a) {
+  if (!p_.bonded[a]) {
+    p_.bond_stress[a].setZero();
+    p_.deformation_gradient[a].setIdentity();
+    p_.bond_reach[a] = 0;
+    return;
+  }
+  p_.bond_stress[a] = bond_stress_of(p_.stress[a], p_.deformation_gradient[a],
+                                     bonds_.correction_inverse(a));
 }
 
 template <int dim>
@@ -96,7 +140,15 @@ TimeStepLimit Simulation<dim>::time_step() const {
   for (std::size_t a = 0; a < p_.n_real; ++a) {
     if (!p_.active[a]) continue;
     const MaterialNumerics& n = numerics_[p_.material[a]];
-    const double h = p_.smoothing_length[a], c = p_.sound_speed[a];
+    const double c = p_.sound_speed[a];
+    double h = p_.smoothing_length[a];
+    if (p_.bonded[a]) {  // bonds compressed to lambda_min of their length: h0 lambda_min
+      const Tensor3& f = p_.deformation_gradient[a];
+      Eigen::SelfAdjointEigenSolver<Tensor3> stretch;
+      stretch.computeDirect(f.transpose() * f, Eigen::EigenvaluesOnly);
+      h = std::min(h, p_.reference_smoothing_length[a] *
+                          std::sqrt(std::max(stretch.eigenvalues()[0], 0.0)));
+    }
     // Monaghan 1992: dt = CFL h / (c + 1.2 (alpha c + beta max|mu|)).
     const double signal = c + 1.2 * (n.viscosity_linear * c + n.viscosity_quadratic * max_mu_[a]);
     const double dt_sound = settings_.cfl * h / std::max(signal, 1e-30);
@@ -125,6 +177,7 @@ void Simulation<dim>::step(double dt) {
   }
   auto start = Clock::now();
   external_work_ += load_work(0.5 * dt);  // over the first half kick
+  hourglass_work_ += hourglass_work(0.5 * dt);
   const std::size_t n = p_.n_real;
   long active = 0;
 #pragma omp parallel for reduction(+ : active)
@@ -150,6 +203,7 @@ void Simulation<dim>::step(double dt) {
     refresh_ghosts(GhostUpdate::kinematics);
   }
   select_neighbours();  // also stores the pair kernel gradients for the rates and the forces
+  build_bonds();
   profile_.neighbours += seconds_since(start);
 
   start = Clock::now();
@@ -157,17 +211,24 @@ void Simulation<dim>::step(double dt) {
   profile_.pair_loops += seconds_since(start);
 
   start = Clock::now();
+  const std::size_t failures_before = failures_.size();
   update_materials(dt);  // 6.
   refresh_ghosts(GhostUpdate::state);
   profile_.material += seconds_since(start);
 
   start = Clock::now();
+  if (has_bonds_) {  // a particle that failed in this step has lost its bonds
+    bool failed = failures_.size() != failures_before;
+    if (decomposition_) failed = decomposition_->ranks().any(failed);
+    if (failed) build_bonds();
+  }
   compute_forces();  // 7.
   apply_loads();
   profile_.pair_loops += seconds_since(start);
 
   start = Clock::now();
   external_work_ += load_work(0.5 * dt);  // over the second half kick
+  hourglass_work_ += hourglass_work(0.5 * dt);
 #pragma omp parallel for
   for (std::size_t a = 0; a < p_.n_real; ++a) {  // (n_real changes when particles migrate)
     if (p_.active[a] && !p_.fixed[a]) p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 8.
@@ -200,7 +261,7 @@ void Simulation<dim>::wrap_and_remove_escaped() {
 template <int dim>
 double Simulation<dim>::max_smoothing_length() const {
   double h_max = 0;
-  for (std::size_t a = 0; a < p_.n_real; ++a) h_max = std::max(h_max, p_.smoothing_length[a]);
+  for (std::size_t a = 0; a < p_.n_real; ++a) h_max = std::max(h_max, p_.search_radius(a));
   return decomposition_ ? decomposition_->ranks().max(h_max) : h_max;
 }
 
@@ -393,9 +454,16 @@ void Simulation<dim>::compute_rates() {
   const PairInputs<dim> in = pair_inputs();
   max_mu_.assign(n, 0.0);
   stress_power_.resize(n);
+  const PairInputs<dim> others = bonds_.others(in);
+  bond_density_.resize(n);
+  torn_.assign(n, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a]) continue;
+    if (p_.bonded[a]) {
+      bonded_rates(in, others, a);
+      continue;
+    }
     // Velocity gradient from the neighbours of the same material, corrected for a truncated
     // kernel support (Randles & Libersky 1996): L = [sum V_b (v_b - v_a) (x) grad W] M^-1 with
     // M = sum V_b (x_b - x_a) (x) grad W. Neighbours of another material (steel next to the
@@ -454,6 +522,31 @@ void Simulation<dim>::compute_rates() {
 }
 
 template <int dim>
+void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others,
+                                   std::size_t a) {
+  const RateSums<dim> s =
+      rate_sums<dim, true>(others, a, bonds_.others_begin(a), bonds_.others_end(a));
+  const BondRates r = bond_rates(in, p_, bonds_, a);
+  const double rho = p_.density[a];
+  p_.velocity_gradient[a] = r.velocity_gradient;
+  p_.deformation_gradient[a] = r.deformation_gradient;
+  p_.bond_reach[a] = bond_search_radius(r.longest_bond);
+  torn_[a] = r.inverted || bonds_.detached(a);
+  bond_density_[a] =
+      torn_[a] ? rho
+               : p_.mass[a] / (p_.reference_volume[a] * r.deformation_gradient.determinant());
+  p_.density_rate[a] = 0;  // rho follows from F
+  // de/dt = P : dF / rho0 = sigma : L / rho over the bonds, Eq. 1's sum over the other pairs
+  Tensor3 power = r.velocity_gradient / rho;
+  using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
+  power.template topLeftCorner<dim, dim>() +=
+      Eigen::Map<const Block>(&s.weighted[0][0]) / (rho * rho);
+  stress_power_[a] = power;
+  p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating;
+  max_mu_[a] = s.max_mu;
+}
+
+template <int dim>
 void Simulation<dim>::update_materials(double dt) {
   const std::size_t n = p_.n_real;
   std::size_t failed_particle = n;
@@ -463,7 +556,11 @@ void Simulation<dim>::update_materials(double dt) {
     if (!p_.active[a]) continue;
     try {
       // rho' / rho constant over the step, integrated exactly: the density stays positive.
-      p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
+      if (p_.bonded[a]) {
+        p_.density[a] = bond_density_[a];
+      } else {
+        p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
+      }
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
         const double h0 = settings_.smoothing_factor * settings_.particle_spacing;
@@ -480,12 +577,24 @@ void Simulation<dim>::update_materials(double dt) {
       step.time = time_;
       const Material& material = *materials_[p_.material[a]];
       const bool was_failed = p_.history[a].failed;
+      if (p_.bonded[a] && torn_[a]) p_.history[a].failed = true;  // cut out of its body
       const StressUpdate u = material.update(step, p_.history[a]);
       if (p_.history[a].failed && !was_failed) record_failure(a, u);
       // Trapezoidal correction of the stress power: the rates used sigma^n.
-      p_.specific_energy[a] +=
-          0.5 * dt * contract(u.cauchy_stress - p_.stress[a], stress_power_[a]);
+      const Tensor3 old_stress = p_.stress[a];
       p_.stress[a] = u.cauchy_stress;
+      if (p_.bonded[a] && !p_.history[a].failed) {  // the bulk viscosity is in the stress
+        const MaterialNumerics& n = numerics_[p_.material[a]];
+        const double q = bulk_viscosity(p_.density[a], spacing_of<dim>(p_.mass[a] / p_.density[a]),
+                                        u.sound_speed, L.trace(), n.bulk_viscosity_linear,
+                                        n.bulk_viscosity_quadratic);
+        p_.stress[a] -= q * Tensor3::Identity();
+      }
+      p_.specific_energy[a] += 0.5 * dt * contract(p_.stress[a] - old_stress, stress_power_[a]);
+      if (p_.bonded[a]) {
+        p_.bonded[a] = !p_.history[a].failed;  // a failed particle loses its bonds
+        set_bond_stress(a);
+      }
       p_.pressure[a] = u.pressure;
       p_.sound_speed[a] = u.sound_speed;
       const double epsilon = numerics_[p_.material[a]].artificial_stress;
@@ -556,9 +665,20 @@ void Simulation<dim>::compute_forces() {
   flag_artificial_stress();
   refresh_viscosity_coefficients();
   const PairInputs<dim> in = pair_inputs();
+  const PairInputs<dim> others = bonds_.others(in);
+  if (has_bonds_) hourglass_acceleration_.assign(n, Vec<dim>::Zero());
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a]) continue;
+    if (p_.bonded[a]) {  // Eq. 1 over the other pairs, the bonds' terms
+      const BondAccelerations<dim> bonds = bond_accelerations(
+          in, p_, bonds_, a, numerics_[p_.material[a]].hourglass_control);
+      hourglass_acceleration_[a] = bonds.hourglass;
+      p_.acceleration[a] =
+          pair_acceleration(others, a, bonds_.others_begin(a), bonds_.others_end(a), false) +
+          bonds.stress + bonds.hourglass;
+      continue;
+    }
     p_.acceleration[a] =
         pair_acceleration(in, a, search_.begin(a), search_.end(a), uniform_fluid_[a] != 0);
   }
@@ -653,6 +773,19 @@ double Simulation<dim>::load_work(double half_dt) const {
 }
 
 template <int dim>
+double Simulation<dim>::hourglass_work(double half_dt) const {
+  // As load_work: v -> v + half_dt a with the velocity's mean over the half kick.
+  if (hourglass_acceleration_.size() != p_.n_real) return 0.0;  // none yet
+  double work = 0;
+  for (std::size_t a = 0; a < p_.n_real; ++a) {
+    if (!p_.active[a] || p_.fixed[a]) continue;
+    work += half_dt * p_.mass[a] *
+            hourglass_acceleration_[a].dot(p_.velocity[a] + 0.5 * half_dt * p_.acceleration[a]);
+  }
+  return work;
+}
+
+template <int dim>
 void Simulation<dim>::check_state() const {
   for (std::size_t a = 0; a < p_.n_real; ++a) {
     if (!p_.active[a]) continue;
@@ -678,6 +811,7 @@ EnergyBalance Simulation<dim>::energy() const {
   }
   e.removed = removed_energy_;
   e.external_work = external_work_;
+  e.hourglass_work = hourglass_work_;
   return e;
 }
 

@@ -36,6 +36,7 @@
 #include "sph/pair_sums.hpp"
 #include "sph/parallel/ghost_update.hpp"
 #include "sph/particles.hpp"
+#include "sph/total_lagrangian.hpp"
 
 namespace ringfrag {
 class Archive;
@@ -51,6 +52,12 @@ struct MaterialNumerics {
   double viscosity_linear = 1.0;     ///< alpha (Monaghan 1992) [-]
   double viscosity_quadratic = 2.0;  ///< beta [-]
   double artificial_stress = 0.0;    ///< epsilon of Gray et al. 2001 (0: off) [-]
+  /// Total-Lagrangian bonds for this (strength) material instead of Eq. 1's pairs between its
+  /// particles (sph/total_lagrangian.hpp)
+  bool total_lagrangian = false;
+  double hourglass_control = 0.0;  ///< alpha of Ganzenmueller 2015 on the bonds [-]
+  double bulk_viscosity_linear = 0.06;    ///< Q1 of the bonded particles' bulk viscosity [-]
+  double bulk_viscosity_quadratic = 1.5;  ///< Q2 [-]
 };
 
 /// Periodicity along one axis: x in [lower, upper).
@@ -127,7 +134,8 @@ struct EnergyBalance {
   double internal = 0;       ///< [J] active particles
   double removed = 0;        ///< energy carried out by removed particles [J]
   double external_work = 0;  ///< work of the prescribed surface pressure [J]
-  double total() const { return kinetic + internal + removed - external_work; }
+  double hourglass_work = 0;  ///< work of the bonds' hourglass control on the particles [J]
+  double total() const { return kinetic + internal + removed - external_work - hourglass_work; }
 };
 
 /// The state of a particle at the step it failed (D reached D_c, Eq. 15), recorded once, at
@@ -238,7 +246,17 @@ class Simulation {
   /// Ghost fields from their real particles; positions from the stored maps.
   void refresh_ghosts(GhostUpdate changed);
   void flag_artificial_stress();
+  /// Marks the intact particles of total-Lagrangian materials as bonded (initialise).
+  void flag_bonded();
+  /// The bonds of the current neighbour lists (no-op without total-Lagrangian materials).
+  void build_bonds();
+  /// Sets the bond stress P K^-T of bonded particle a from its stress, F and K^-1 (initialise
+  /// and the material update).
+  void set_bond_stress(std::size_t a);
   void compute_rates();
+  /// The rates of bonded particle a: F, L and rho from the bonds, the energy rate with the
+  /// other pairs' terms (`others`: the lists without the bonds).
+  void bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others, std::size_t a);
   void update_materials(double dt);
   void compute_forces();
   /// Eq. 1's momentum rate of particle a from the neighbours [begin, end) of `in`'s list:
@@ -257,6 +275,8 @@ class Simulation {
   void apply_loads();
   /// The work of the loads over a half kick [J].
   double load_work(double half_dt) const;
+  /// The work of the bonds' hourglass control over a half kick [J].
+  double hourglass_work(double half_dt) const;
   /// Periodic wrap of the positions; particles outside the domain box are removed.
   void wrap_and_remove_escaped();
   void check_state() const;
@@ -298,6 +318,14 @@ class Simulation {
   double removed_energy_ = 0, external_work_ = 0;
   Profile profile_;
   std::vector<FailureRecord> failures_;  ///< of this rank, in the order of failure
+  // Total-Lagrangian bonds (sph/total_lagrangian.hpp); all empty without such a material.
+  bool has_bonds_ = false;  ///< some material is total-Lagrangian
+  BondNetwork<dim> bonds_;
+  std::vector<double> bond_density_;       ///< per real particle: rho0 / det F (rates loop)
+  std::vector<std::uint8_t> torn_;         ///< per real particle: F inverted or K singular
+  /// Per real particle, from the forces loop; kept to the next step's first half kick (its work)
+  std::vector<Vec<dim>> hourglass_acceleration_;
+  double hourglass_work_ = 0;  ///< [J] EnergyBalance::hourglass_work
 };
 
 }  // namespace ringfrag::sph

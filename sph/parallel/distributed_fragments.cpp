@@ -9,10 +9,11 @@ namespace {
 
 template <int dim>
 struct RingRecord {
-  double position[dim], velocity[dim];
-  double mass, smoothing_length;
+  double position[dim], velocity[dim], initial_position[dim];
+  double mass, smoothing_length, reference_smoothing_length, bond_reach;
   std::uint64_t id;
-  std::uint8_t active, failed;
+  int material;
+  std::uint8_t active, failed, bonded;
 };
 
 }  // namespace
@@ -32,9 +33,14 @@ FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ran
     for (int d = 0; d < dim; ++d) {
       r.position[d] = p.position[a][d];
       r.velocity[d] = p.velocity[a][d];
+      r.initial_position[d] = p.initial_position[a][d];
     }
     r.mass = p.mass[a];
     r.smoothing_length = p.smoothing_length[a];
+    r.reference_smoothing_length = p.reference_smoothing_length[a];
+    r.bond_reach = p.bond_reach[a];
+    r.material = p.material[a];
+    r.bonded = p.bonded[a];
     r.id = p.id[a];
     r.active = p.active[a];
     r.failed = p.history[a].failed ? 1 : 0;
@@ -61,8 +67,12 @@ FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ran
       MaterialState state;
       state.failed = r.failed != 0;
       q.add(Eigen::Map<const Vec<dim>>(r.position), Eigen::Map<const Vec<dim>>(r.velocity), r.mass,
-            1.0, 0.0, r.smoothing_length, 0, Role::ring, r.id, state);
+            1.0, 0.0, r.smoothing_length, r.material, Role::ring, r.id, state);
       q.active.back() = r.active;
+      q.initial_position.back() = Eigen::Map<const Vec<dim>>(r.initial_position);
+      q.reference_smoothing_length.back() = r.reference_smoothing_length;
+      q.bond_reach.back() = r.bond_reach;
+      q.bonded.back() = r.bonded;
       any_active = any_active || r.active;
     }
     NeighbourSearch<dim> search;

@@ -8,6 +8,23 @@
 
 namespace ringfrag::sph {
 
+namespace {
+
+/// The total-Lagrangian entries of a material's `sph` subsection (sph/total_lagrangian.hpp).
+void read_bond_numerics(const Scope& sph, MaterialNumerics& n) {
+  // Ganzenmueller 2015's hourglass control on the bonds: alpha, with the P-wave modulus rho c^2
+  // (docs/sph.md "Total-Lagrangian steel" for the value)
+  n.hourglass_control =
+      sph.get({"hourglass control", 1.0, 0, 100, "-", "alpha of Ganzenmueller 2015 (bonds)"});
+  // The bonded particles' bulk viscosity: LS-DYNA's *CONTROL_BULK_VISCOSITY defaults, as the FE's
+  n.bulk_viscosity_linear =
+      sph.get({"bulk viscosity linear", 0.06, 0, 10, "-", "Q1, LS-DYNA default (bonds)"});
+  n.bulk_viscosity_quadratic =
+      sph.get({"bulk viscosity quadratic", 1.5, 0, 10, "-", "Q2, LS-DYNA default (bonds)"});
+}
+
+}  // namespace
+
 MaterialEntry read_material(const Parameters& parameters, const std::string& name) {
   MaterialEntry entry;
   const Scope scope(parameters, name);
@@ -21,10 +38,29 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
       {"viscosity linear", explosive ? 1.5 : 1.0, 0, 10, "-", "alpha of Monaghan 1992 (Q1)"});
   entry.numerics.viscosity_quadratic =
       sph.get({"viscosity quadratic", 2.0, 0, 10, "-", "beta of Monaghan 1992 (Q2)"});
+  // updated Lagrangian: Eq. 1 between every pair; total Lagrangian: bonds between the
+  // material's particles from their initial places (sph/total_lagrangian.hpp, docs/sph.md
+  // "Total-Lagrangian steel"), for strength materials.
+  const std::string formulation = sph.get_string("formulation", "updated Lagrangian");
+  entry.numerics.total_lagrangian =
+      select_by_name(sph.path("formulation"), formulation,
+                     {"updated Lagrangian", "total Lagrangian"}) == 1;
+  if (entry.numerics.total_lagrangian && !strength) {
+    throw InputError(sph.path("formulation") + " = total Lagrangian needs a strength material (" +
+                     scope.path("hardening") + " is none)");
+  }
   // Artificial stress against the tensile instability (Gray, Monaghan & Swift 2001, eps = 0.3)
-  // on by default for strength materials.
-  entry.numerics.artificial_stress = sph.get(
-      {"artificial stress", strength ? 0.3 : 0.0, 0, 2, "-", "epsilon of Gray et al. 2001"});
+  // on by default for strength materials in the updated-Lagrangian formulation; the bonds have
+  // no tensile instability.
+  const bool tensile_instability = strength && !entry.numerics.total_lagrangian;
+  entry.numerics.artificial_stress =
+      sph.get({"artificial stress", tensile_instability ? 0.3 : 0.0, 0, 2, "-",
+               "epsilon of Gray et al. 2001"});
+  if (entry.numerics.total_lagrangian && entry.numerics.artificial_stress > 0) {
+    throw InputError(sph.path("artificial stress") +
+                     " > 0 with the total-Lagrangian formulation: its bonds need none (set 0)");
+  }
+  if (entry.numerics.total_lagrangian) read_bond_numerics(sph, entry.numerics);
   return entry;
 }
 

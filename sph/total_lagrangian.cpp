@@ -1,0 +1,202 @@
+// Total-Lagrangian bonds (declared and explained in total_lagrangian.hpp).
+#include "sph/total_lagrangian.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+namespace ringfrag::sph {
+namespace {
+
+/// Below this det K the bonds left around a particle no longer span the space: a particle at a
+/// flat free surface has det K ~ 0.5, at an edge ~ 0.25, at a corner ~ 0.125.
+constexpr double kDetachedCorrection = 0.02;
+
+/// The rest of the particle's margin on its longest bond in the search radius: the radius is
+/// half the longest bond times this, so a bond is found again after it stretches by up to 5 %
+/// within one step (far more than a step's strain).
+constexpr double kReachMargin = 1.05;
+
+template <int dim>
+Vec<dim> difference(const double* x, std::size_t a, std::size_t b) {  // x_b - x_a
+  Vec<dim> d;
+  for (int i = 0; i < dim; ++i) d[i] = x[dim * b + i] - x[dim * a + i];
+  return d;
+}
+
+/// The dim x dim block of a 3x3 tensor; a dim x dim matrix padded to 3x3 with the identity.
+template <int dim>
+Eigen::Matrix<double, dim, dim> block(const Tensor3& t) {
+  return t.template topLeftCorner<dim, dim>();
+}
+template <int dim>
+Tensor3 padded(const Eigen::Matrix<double, dim, dim>& m) {
+  Tensor3 t = Tensor3::Identity();
+  t.template topLeftCorner<dim, dim>() = m;
+  return t;
+}
+
+}  // namespace
+
+template <int dim>
+void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>& search,
+                             const double* gradient_factor, std::size_t first_boundary_ghost,
+                             const Kernel<dim>& kernel) {
+  const std::size_t n = p.n_real;
+  const auto is_bond = [&](std::size_t a, std::size_t b) {
+    return b < first_boundary_ghost && bonded_pair(p, a, b);
+  };
+  bond_offset_.assign(n + 1, 0);
+  other_offset_.assign(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!p.active[a] || !p.bonded[a]) continue;
+    for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
+      ++(is_bond(a, search[k]) ? bond_offset_ : other_offset_)[a + 1];
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    bond_offset_[a + 1] += bond_offset_[a];
+    other_offset_[a + 1] += other_offset_[a];
+  }
+  bonds_.resize(bond_offset_[n]);
+  other_neighbour_.resize(other_offset_[n]);
+  other_distance2_.resize(other_offset_[n]);
+  other_gradient_factor_.resize(other_offset_[n]);
+  correction_inverse_.assign(n, Tensor3::Identity());
+  detached_.assign(n, 0);
+  const double* volume = p.reference_volume.data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!p.active[a] || !p.bonded[a]) continue;
+    std::size_t kb = bond_offset_[a], ko = other_offset_[a];
+    Eigen::Matrix<double, dim, dim> correction = Eigen::Matrix<double, dim, dim>::Zero();
+    for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
+      const std::uint32_t b = search[k];
+      if (!is_bond(a, b)) {
+        other_neighbour_[ko] = b;
+        other_distance2_[ko] = search.distance2(k);
+        other_gradient_factor_[ko++] = gradient_factor[k];
+        continue;
+      }
+      Bond<dim>& bond = bonds_[kb++];
+      const Vec<dim> reference = p.initial_position[b] - p.initial_position[a];  // X_b - X_a
+      const double r2 = reference.squaredNorm();
+      double factor = 0.5 * (p.reference_smoothing_length[a] + p.reference_smoothing_length[b]);
+      const double h0 = factor;
+      kernel.gradient_factors(1, &r2, &factor);  // (dW/dr)/r at |X_ab|, h0_ab
+      bond.other = b;
+      bond.entry = static_cast<std::uint32_t>(k);
+      bond.gradient = -factor * reference;  // grad_{X_a} W = factor (X_a - X_b)
+      bond.hourglass_weight = kernel.value(std::sqrt(r2), h0) / std::max(r2, 1e-300);
+      correction += volume[b] * reference * bond.gradient.transpose();
+    }
+    const double det = correction.determinant();
+    if (det > kDetachedCorrection) {
+      correction_inverse_[a] = padded<dim>(correction.inverse());
+    } else {
+      detached_[a] = 1;
+    }
+  }
+}
+
+template <int dim>
+PairInputs<dim> BondNetwork<dim>::others(PairInputs<dim> in) const {
+  in.neighbour = other_neighbour_.data();
+  in.distance2 = other_distance2_.data();
+  in.gradient_factor = other_gradient_factor_.data();
+  return in;
+}
+
+template <int dim>
+BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
+                     const BondNetwork<dim>& bonds, std::size_t a) {
+  using Matrix = Eigen::Matrix<double, dim, dim>;
+  Matrix place = Matrix::Zero(), motion = Matrix::Zero();
+  BondRates r;
+  double longest2 = 0;
+  for (std::size_t k = bonds.bonds_begin(a); k < bonds.bonds_end(a); ++k) {
+    const Bond<dim>& bond = bonds.bond(k);
+    const std::size_t b = bond.other;
+    const Vec<dim> x_ab = difference<dim>(in.position, a, b), v_ab = difference<dim>(in.velocity, a, b);
+    const double volume = p.reference_volume[b];
+    place += volume * x_ab * bond.gradient.transpose();
+    motion += volume * v_ab * bond.gradient.transpose();
+    longest2 = std::max(longest2, in.distance2[bond.entry]);
+  }
+  const Matrix correction_inverse = block<dim>(bonds.correction_inverse(a));
+  const Matrix f = place * correction_inverse;
+  const double det = f.determinant();
+  r.longest_bond = std::sqrt(longest2);
+  r.deformation_gradient = padded<dim>(f);
+  if (!(det > 0)) {
+    r.inverted = true;
+    return r;
+  }
+  r.velocity_gradient.template topLeftCorner<dim, dim>() = motion * correction_inverse * f.inverse();
+  return r;
+}
+
+template <int dim>
+BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Particles<dim>& p,
+                                          const BondNetwork<dim>& bonds, std::size_t a,
+                                          double hourglass_coefficient) {
+  using Matrix = Eigen::Matrix<double, dim, dim>;
+  BondAccelerations<dim> out;
+  const Matrix stress_a = block<dim>(p.bond_stress[a]);
+  const Matrix f_a = block<dim>(p.deformation_gradient[a]);
+  const double modulus_a = in.density[a] * in.sound_speed[a] * in.sound_speed[a];
+  const double volume_a = p.reference_volume[a], inverse_mass = 1.0 / in.mass[a];
+  for (std::size_t k = bonds.bonds_begin(a); k < bonds.bonds_end(a); ++k) {
+    const Bond<dim>& bond = bonds.bond(k);
+    const std::size_t b = bond.other;
+    const double volume_b = p.reference_volume[b];
+    const Vec<dim> x_ab = difference<dim>(in.position, a, b);
+    const double r2 = in.distance2[bond.entry];
+    // m_a dv_a/dt = V0_a V0_b (P_a K_a^-T + P_b K_b^-T) g_ab
+    out.stress += (volume_a * volume_b * inverse_mass) *
+                  ((stress_a + block<dim>(p.bond_stress[b])) * bond.gradient);
+    if (hourglass_coefficient > 0 && r2 > 0) {
+      const double length = std::sqrt(r2);
+      const Vec<dim> direction = x_ab / length;
+      const Vec<dim> reference = p.initial_position[b] - p.initial_position[a];
+      const Matrix f_b = block<dim>(p.deformation_gradient[b]);
+      const double error = ((f_a + f_b) * reference - 2.0 * x_ab).dot(direction);
+      const double modulus =
+          0.5 * (modulus_a + in.density[b] * in.sound_speed[b] * in.sound_speed[b]);
+      out.hourglass -= (0.5 * hourglass_coefficient * volume_a * volume_b *
+                        bond.hourglass_weight * modulus * error * inverse_mass) *
+                       direction;
+    }
+  }
+  return out;
+}
+
+Tensor3 bond_stress_of(const Tensor3& cauchy_stress, const Tensor3& deformation_gradient,
+                       const Tensor3& correction_inverse) {
+  const Tensor3 inverse_transpose = deformation_gradient.inverse().transpose();
+  return deformation_gradient.determinant() * cauchy_stress * inverse_transpose *
+         correction_inverse.transpose();
+}
+
+double bulk_viscosity(double density, double length, double sound_speed, double divergence,
+                      double linear, double quadratic) {
+  if (!(divergence < 0)) return 0.0;
+  return density * length * (quadratic * length * divergence * divergence -
+                             linear * sound_speed * divergence);
+}
+
+double bond_search_radius(double longest_bond) { return 0.5 * kReachMargin * longest_bond; }
+
+#define RINGFRAG_BONDS(dim)                                                                     \
+  template class BondNetwork<dim>;                                                              \
+  template BondRates bond_rates(const PairInputs<dim>&, const Particles<dim>&,                  \
+                                const BondNetwork<dim>&, std::size_t);                          \
+  template BondAccelerations<dim> bond_accelerations(                                           \
+      const PairInputs<dim>&, const Particles<dim>&, const BondNetwork<dim>&, std::size_t, double);
+RINGFRAG_BONDS(1)
+RINGFRAG_BONDS(2)
+RINGFRAG_BONDS(3)
+#undef RINGFRAG_BONDS
+
+}  // namespace ringfrag::sph
