@@ -34,7 +34,7 @@ FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
       std::size_t b = search[k];
       const double support = p.smoothing_length[a] + p.smoothing_length[b];  // 2 h_ab
-      if (b >= n) b = static_cast<std::size_t>(p.ghost_source[b]);  // periodic image
+      if (b >= n) b = static_cast<std::size_t>(p.ghost_source[b]);           // periodic image
       if (!intact_ring(p, b)) continue;
       // Bonded particles hold together by their bonds, the others within the kernel support
       // (the lists reach further for a particle with stretched bonds).

@@ -184,7 +184,7 @@ class NeighbourSearch {
   template <bool with_smoothing>
   std::size_t select_of(std::size_t a, const double* x, double* pair_smoothing) {
     const double* h = selection_smoothing_.data();  // the search radii: the cutoff
-    const double* kh = kernel_smoothing_.data();     // the kernels' h: h_ab
+    const double* kh = kernel_smoothing_.data();    // the kernels' h: h_ab
     double xa[dim];
     for (int d = 0; d < dim; ++d) xa[d] = x[dim * a + d];
     const double ha = h[a], ka = kh[a];
@@ -209,8 +209,8 @@ class NeighbourSearch {
       _mm256_mask_compressstoreu_epi32(&neighbours_[k], keep, b);
       _mm512_mask_compressstoreu_pd(&distance2_[k], keep, r2);
       if constexpr (with_smoothing) {
-        const __m512d kernel_h = _mm512_add_pd(_mm512_set1_pd(ka),
-                                               _mm512_mask_i32gather_pd(zero, 0xFF, b, kh, 8));
+        const __m512d kernel_h =
+            _mm512_add_pd(_mm512_set1_pd(ka), _mm512_mask_i32gather_pd(zero, 0xFF, b, kh, 8));
         _mm512_mask_compressstoreu_pd(&pair_smoothing[k], keep,
                                       _mm512_mul_pd(_mm512_set1_pd(0.5), kernel_h));
       }
@@ -398,11 +398,11 @@ class NeighbourSearch {
   std::vector<std::size_t> offset_;  ///< candidates of a: [offset_[a], offset_[a+1])
   std::vector<std::size_t> end_;     ///< neighbours of a: [offset_[a], end_[a])
   std::vector<std::uint32_t> candidates_, neighbours_;
-  std::vector<double> distance2_;            ///< per entry of neighbours_
+  std::vector<double> distance2_;  ///< per entry of neighbours_
   /// The search radius (Particles::search_radius), or -inf for removed particles (select)
   std::vector<double> selection_smoothing_;
   std::vector<double> kernel_smoothing_;  ///< h (select: h_ab of the kept pairs)
-  std::vector<Vec<dim>> built_position_;     ///< real particles at the last build
+  std::vector<Vec<dim>> built_position_;  ///< real particles at the last build
   std::vector<double> built_smoothing_;
   std::vector<std::vector<std::uint32_t>> buffers_;  ///< per chunk, kept between builds
   std::vector<std::size_t> used_;                    ///< entries of buffers_ in use

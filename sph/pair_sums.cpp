@@ -17,6 +17,19 @@ namespace ringfrag::sph {
 
 namespace pair_detail {
 
+/// mu_ab of Monaghan 1992, h_ab v_ab . x_ab / (r^2 + 0.01 h_ab^2) for an approaching pair, else
+/// 0 (no branch: approach and recession alternate unpredictably between pairs).
+inline double approach_rate(double v_dot_x, double r2, double h_ab) {
+  return h_ab * std::min(v_dot_x, 0.0) * (1.0 / (r2 + 0.01 * h_ab * h_ab));
+}
+
+/// Pi_ab of Monaghan 1992 from mu_ab. 1 / rho_ab does not wait for mu: the two divisions run
+/// side by side.
+inline double viscosity(double mu, double alpha, double beta, double c_ab, double rho_ab) {
+  const double inverse_rho_ab = 1.0 / rho_ab;
+  return (-alpha * c_ab + beta * mu) * mu * inverse_rho_ab;
+}
+
 /// The particle a whose neighbours are summed: its values, read once before the loop.
 template <int dim>
 struct Centre {

@@ -48,23 +48,6 @@ struct PairInputs {
   const double* gradient_factor;   ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
 };
 
-namespace pair_detail {
-
-/// mu_ab of Monaghan 1992, h_ab v_ab . x_ab / (r^2 + 0.01 h_ab^2) for an approaching pair, else
-/// 0 (no branch: approach and recession alternate unpredictably between pairs).
-inline double approach_rate(double v_dot_x, double r2, double h_ab) {
-  return h_ab * std::min(v_dot_x, 0.0) * (1.0 / (r2 + 0.01 * h_ab * h_ab));
-}
-
-/// Pi_ab of Monaghan 1992 from mu_ab. 1 / rho_ab does not wait for mu: the two divisions run
-/// side by side.
-inline double viscosity(double mu, double alpha, double beta, double c_ab, double rho_ab) {
-  const double inverse_rho_ab = 1.0 / rho_ab;
-  return (-alpha * c_ab + beta * mu) * mu * inverse_rho_ab;
-}
-
-}  // namespace pair_detail
-
 /// The rates loop of particle a: sums that give L, d rho/dt and de/dt.
 template <int dim>
 struct RateSums {

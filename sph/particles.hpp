@@ -59,7 +59,7 @@ struct Particles {
   /// Half the longest current bond, with a margin (0 without bonds): the neighbour search
   /// reaches max(h, bond_reach), so that every bond stays a neighbour however far it stretches [m]
   std::vector<double> bond_reach;
-  std::vector<std::uint8_t> bonded;      ///< 1: intact particle of a total-Lagrangian material
+  std::vector<std::uint8_t> bonded;           ///< 1: intact particle of a total-Lagrangian material
   std::vector<Tensor3> deformation_gradient;  ///< F of its bonds (identity without) [-]
   /// P K^-T: the first Piola-Kirchhoff stress J sigma F^-T times the inverse transpose of the
   /// bonds' kernel-gradient correction, what the bond forces read of each end [Pa]

@@ -110,15 +110,14 @@ void Simulation<dim>::initialise() {
 template <int dim>
 void Simulation<dim>::flag_bonded() {
   for (std::size_t a = 0; a < p_.n_real; ++a) {
-    p_.bonded[a] = numerics_[p_.material[a]].total_lagrangian && p_.active[a] &&
-                   !p_.history[a].failed;
+    p_.bonded[a] =
+        numerics_[p_.material[a]].total_lagrangian && p_.active[a] && !p_.history[a].failed;
   }
 }
 
 template <int dim>
 void Simulation<dim>::build_bonds() {
-  if (has_bonds_)
-    bonds_.build(p_, search_, pair_gradient_.data(), first_boundary_ghost(), kernel_);
+  if (has_bonds_) bonds_.build(p_, search_, pair_gradient_.data(), first_boundary_ghost(), kernel_);
 }
 
 template <int dim>
@@ -129,8 +128,8 @@ void Simulation<dim>::set_bond_stress(std::size_t a) {
     p_.bond_reach[a] = 0;
     return;
   }
-  p_.bond_stress[a] = bond_stress_of(p_.stress[a], p_.deformation_gradient[a],
-                                     bonds_.correction_inverse(a));
+  p_.bond_stress[a] =
+      bond_stress_of(p_.stress[a], p_.deformation_gradient[a], bonds_.correction_inverse(a));
 }
 
 template <int dim>
@@ -146,8 +145,8 @@ TimeStepLimit Simulation<dim>::time_step() const {
       const Tensor3& f = p_.deformation_gradient[a];
       Eigen::SelfAdjointEigenSolver<Tensor3> stretch;
       stretch.computeDirect(f.transpose() * f, Eigen::EigenvaluesOnly);
-      h = std::min(h, p_.reference_smoothing_length[a] *
-                          std::sqrt(std::max(stretch.eigenvalues()[0], 0.0)));
+      h = std::min(
+          h, p_.reference_smoothing_length[a] * std::sqrt(std::max(stretch.eigenvalues()[0], 0.0)));
     }
     // Monaghan 1992: dt = CFL h / (c + 1.2 (alpha c + beta max|mu|)).
     const double signal = c + 1.2 * (n.viscosity_linear * c + n.viscosity_quadratic * max_mu_[a]);
@@ -522,6 +521,13 @@ void Simulation<dim>::compute_rates() {
 }
 
 template <int dim>
+Tensor3 Simulation<dim>::contact_stress(std::size_t b) const {
+  if (!p_.bonded[b]) return p_.stress[b];
+  const double pressure = -p_.stress[b].trace() / 3.0;
+  return -std::max(pressure, 0.0) * Tensor3::Identity();
+}
+
+template <int dim>
 void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others,
                                    std::size_t a) {
   const RateSums<dim> s =
@@ -533,16 +539,18 @@ void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<d
   p_.bond_reach[a] = bond_search_radius(r.longest_bond);
   torn_[a] = r.inverted || bonds_.detached(a);
   bond_density_[a] =
-      torn_[a] ? rho
-               : p_.mass[a] / (p_.reference_volume[a] * r.deformation_gradient.determinant());
+      torn_[a] ? rho : p_.mass[a] / (p_.reference_volume[a] * r.deformation_gradient.determinant());
   p_.density_rate[a] = 0;  // rho follows from F
-  // de/dt = P : dF / rho0 = sigma : L / rho over the bonds, Eq. 1's sum over the other pairs
-  Tensor3 power = r.velocity_gradient / rho;
+  // de/dt = P : dF / rho0 = sigma : L / rho over the bonds (to which the trapezoidal rule
+  // applies), and Eq. 1's sum over the other pairs with the contact stress
+  const Tensor3 power = r.velocity_gradient / rho;
   using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
-  power.template topLeftCorner<dim, dim>() +=
+  Tensor3 pair_power = Tensor3::Zero();
+  pair_power.template topLeftCorner<dim, dim>() =
       Eigen::Map<const Block>(&s.weighted[0][0]) / (rho * rho);
   stress_power_[a] = power;
-  p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating;
+  p_.energy_rate[a] =
+      contract(p_.stress[a], power) + s.viscous_heating + contract(contact_stress(a), pair_power);
   max_mu_[a] = s.max_mu;
 }
 
@@ -657,7 +665,7 @@ void Simulation<dim>::compute_forces() {
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) {
     const double inverse_rho2 = 1.0 / (p_.density[b] * p_.density[b]);
-    stress_over_rho2_[b] = p_.stress[b] * inverse_rho2;
+    stress_over_rho2_[b] = contact_stress(b) * inverse_rho2;
     // -sigma_xx is p for a fluid (sigma = -p I), the only use; the ghosts of other ranks carry
     // the stress, not the pressure.
     pressure_over_rho2_[b] = -p_.stress[b](0, 0) * inverse_rho2;
@@ -671,8 +679,8 @@ void Simulation<dim>::compute_forces() {
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a]) continue;
     if (p_.bonded[a]) {  // Eq. 1 over the other pairs, the bonds' terms
-      const BondAccelerations<dim> bonds = bond_accelerations(
-          in, p_, bonds_, a, numerics_[p_.material[a]].hourglass_control);
+      const BondAccelerations<dim> bonds =
+          bond_accelerations(in, p_, bonds_, a, numerics_[p_.material[a]].hourglass_control);
       hourglass_acceleration_[a] = bonds.hourglass;
       p_.acceleration[a] =
           pair_acceleration(others, a, bonds_.others_begin(a), bonds_.others_end(a), false) +

@@ -55,7 +55,7 @@ struct MaterialNumerics {
   /// Total-Lagrangian bonds for this (strength) material instead of Eq. 1's pairs between its
   /// particles (sph/total_lagrangian.hpp)
   bool total_lagrangian = false;
-  double hourglass_control = 0.0;  ///< alpha of Ganzenmueller 2015 on the bonds [-]
+  double hourglass_control = 0.0;         ///< alpha of Ganzenmueller 2015 on the bonds [-]
   double bulk_viscosity_linear = 0.06;    ///< Q1 of the bonded particles' bulk viscosity [-]
   double bulk_viscosity_quadratic = 1.5;  ///< Q2 [-]
 };
@@ -130,10 +130,10 @@ struct TimeStepLimit {
 
 /// Energy bookkeeping for the conservation check.
 struct EnergyBalance {
-  double kinetic = 0;        ///< [J] active particles
-  double internal = 0;       ///< [J] active particles
-  double removed = 0;        ///< energy carried out by removed particles [J]
-  double external_work = 0;  ///< work of the prescribed surface pressure [J]
+  double kinetic = 0;         ///< [J] active particles
+  double internal = 0;        ///< [J] active particles
+  double removed = 0;         ///< energy carried out by removed particles [J]
+  double external_work = 0;   ///< work of the prescribed surface pressure [J]
   double hourglass_work = 0;  ///< work of the bonds' hourglass control on the particles [J]
   double total() const { return kinetic + internal + removed - external_work - hourglass_work; }
 };
@@ -254,6 +254,10 @@ class Simulation {
   /// and the material update).
   void set_bond_stress(std::size_t a);
   void compute_rates();
+  /// The stress particle b exerts in Eq. 1's pair terms: its Cauchy stress, or for a bonded
+  /// particle, whose pairs there are never bonds (the products, failed particles, wall mirrors),
+  /// only its compression -max(p, 0) I: contact pushes, the bonds alone carry tension.
+  Tensor3 contact_stress(std::size_t b) const;
   /// The rates of bonded particle a: F, L and rho from the bonds, the energy rate with the
   /// other pairs' terms (`others`: the lists without the bonds).
   void bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others, std::size_t a);
@@ -321,8 +325,8 @@ class Simulation {
   // Total-Lagrangian bonds (sph/total_lagrangian.hpp); all empty without such a material.
   bool has_bonds_ = false;  ///< some material is total-Lagrangian
   BondNetwork<dim> bonds_;
-  std::vector<double> bond_density_;       ///< per real particle: rho0 / det F (rates loop)
-  std::vector<std::uint8_t> torn_;         ///< per real particle: F inverted or K singular
+  std::vector<double> bond_density_;  ///< per real particle: rho0 / det F (rates loop)
+  std::vector<std::uint8_t> torn_;    ///< per real particle: F inverted or K singular
   /// Per real particle, from the forces loop; kept to the next step's first half kick (its work)
   std::vector<Vec<dim>> hourglass_acceleration_;
   double hourglass_work_ = 0;  ///< [J] EnergyBalance::hourglass_work

@@ -1,6 +1,7 @@
 // Total-Lagrangian bonds (declared and explained in total_lagrangian.hpp).
 #include "sph/total_lagrangian.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -8,9 +9,22 @@
 namespace ringfrag::sph {
 namespace {
 
-/// Below this det K the bonds left around a particle no longer span the space: a particle at a
-/// flat free surface has det K ~ 0.5, at an edge ~ 0.25, at a corner ~ 0.125.
+/// Below this smallest singular value of K the bonds left around a particle no longer span the
+/// space (K ~ I inside; the continuum values are 1/2 normal to a flat free surface, 1/4 at an
+/// edge, 1/8 at a corner of a cube; the discrete sums are larger).
 constexpr double kDetachedCorrection = 0.02;
+
+/// The smallest singular value of a dim x dim matrix.
+template <int dim>
+double smallest_singular_value(const Eigen::Matrix<double, dim, dim>& m) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, dim, dim>> solver;
+  if constexpr (dim > 1) {
+    solver.computeDirect(m.transpose() * m, Eigen::EigenvaluesOnly);
+  } else {
+    solver.compute(m.transpose() * m, Eigen::EigenvaluesOnly);
+  }
+  return std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
+}
 
 /// The rest of the particle's margin on its longest bond in the search radius: the radius is
 /// half the longest bond times this, so a bond is found again after it stretches by up to 5 %
@@ -52,7 +66,12 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
   for (std::size_t a = 0; a < n; ++a) {
     if (!p.active[a] || !p.bonded[a]) continue;
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
-      ++(is_bond(a, search[k]) ? bond_offset_ : other_offset_)[a + 1];
+      const std::size_t b = search[k];
+      const double support = p.smoothing_length[a] + p.smoothing_length[b];
+      if (is_bond(a, b))
+        ++bond_offset_[a + 1];
+      else if (search.distance2(k) < support * support)
+        ++other_offset_[a + 1];
     }
   }
   for (std::size_t a = 0; a < n; ++a) {
@@ -74,6 +93,10 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
       const std::uint32_t b = search[k];
       if (!is_bond(a, b)) {
+        // (the lists reach further than the kernel for a particle with stretched bonds: a pair
+        // beyond 2 h_ab adds nothing to Eq. 1's sums but its approach rate to the time step)
+        const double support = p.smoothing_length[a] + p.smoothing_length[b];
+        if (search.distance2(k) >= support * support) continue;
         other_neighbour_[ko] = b;
         other_distance2_[ko] = search.distance2(k);
         other_gradient_factor_[ko++] = gradient_factor[k];
@@ -91,8 +114,7 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
       bond.hourglass_weight = kernel.value(std::sqrt(r2), h0) / std::max(r2, 1e-300);
       correction += volume[b] * reference * bond.gradient.transpose();
     }
-    const double det = correction.determinant();
-    if (det > kDetachedCorrection) {
+    if (smallest_singular_value<dim>(correction) > kDetachedCorrection) {
       correction_inverse_[a] = padded<dim>(correction.inverse());
     } else {
       detached_[a] = 1;
@@ -118,7 +140,8 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
   for (std::size_t k = bonds.bonds_begin(a); k < bonds.bonds_end(a); ++k) {
     const Bond<dim>& bond = bonds.bond(k);
     const std::size_t b = bond.other;
-    const Vec<dim> x_ab = difference<dim>(in.position, a, b), v_ab = difference<dim>(in.velocity, a, b);
+    const Vec<dim> x_ab = difference<dim>(in.position, a, b),
+                   v_ab = difference<dim>(in.velocity, a, b);
     const double volume = p.reference_volume[b];
     place += volume * x_ab * bond.gradient.transpose();
     motion += volume * v_ab * bond.gradient.transpose();
@@ -133,7 +156,8 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
     r.inverted = true;
     return r;
   }
-  r.velocity_gradient.template topLeftCorner<dim, dim>() = motion * correction_inverse * f.inverse();
+  r.velocity_gradient.template topLeftCorner<dim, dim>() =
+      motion * correction_inverse * f.inverse();
   return r;
 }
 
@@ -164,8 +188,8 @@ BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Parti
       const double error = ((f_a + f_b) * reference - 2.0 * x_ab).dot(direction);
       const double modulus =
           0.5 * (modulus_a + in.density[b] * in.sound_speed[b] * in.sound_speed[b]);
-      out.hourglass -= (0.5 * hourglass_coefficient * volume_a * volume_b *
-                        bond.hourglass_weight * modulus * error * inverse_mass) *
+      out.hourglass -= (0.5 * hourglass_coefficient * volume_a * volume_b * bond.hourglass_weight *
+                        modulus * error * inverse_mass) *
                        direction;
     }
   }
@@ -182,18 +206,19 @@ Tensor3 bond_stress_of(const Tensor3& cauchy_stress, const Tensor3& deformation_
 double bulk_viscosity(double density, double length, double sound_speed, double divergence,
                       double linear, double quadratic) {
   if (!(divergence < 0)) return 0.0;
-  return density * length * (quadratic * length * divergence * divergence -
-                             linear * sound_speed * divergence);
+  return density * length *
+         (quadratic * length * divergence * divergence - linear * sound_speed * divergence);
 }
 
 double bond_search_radius(double longest_bond) { return 0.5 * kReachMargin * longest_bond; }
 
-#define RINGFRAG_BONDS(dim)                                                                     \
-  template class BondNetwork<dim>;                                                              \
-  template BondRates bond_rates(const PairInputs<dim>&, const Particles<dim>&,                  \
-                                const BondNetwork<dim>&, std::size_t);                          \
-  template BondAccelerations<dim> bond_accelerations(                                           \
-      const PairInputs<dim>&, const Particles<dim>&, const BondNetwork<dim>&, std::size_t, double);
+#define RINGFRAG_BONDS(dim)                                                                \
+  template class BondNetwork<dim>;                                                         \
+  template BondRates bond_rates(const PairInputs<dim>&, const Particles<dim>&,             \
+                                const BondNetwork<dim>&, std::size_t);                     \
+  template BondAccelerations<dim> bond_accelerations(                                      \
+      const PairInputs<dim>&, const Particles<dim>&, const BondNetwork<dim>&, std::size_t, \
+      double);
 RINGFRAG_BONDS(1)
 RINGFRAG_BONDS(2)
 RINGFRAG_BONDS(3)

@@ -27,8 +27,9 @@
 // Zero-energy modes of the collocated sums (the SPH "hourglass", a particle oscillating against
 // its neighbours with F unchanged) are resisted by Ganzenmueller's (2015) pair force on the
 // difference between where F_a puts b and where b is:
-//   f_a^HG = -1/2 alpha sum_b V0_a V0_b W0_ab / |X_ab|^2 M_ab (delta_ab^a + delta_ba^b) x_ab/|x_ab|,
-//   delta_ab^a = (F_a X_ab - x_ab) . x_ab / |x_ab|,  X_ab = X_b - X_a,  x_ab = x_b - x_a,
+//   f_a^HG = -1/2 alpha sum_b V0_a V0_b W0_ab / |X_ab|^2 M_ab (delta_ab^a + delta_ba^b)
+//   x_ab/|x_ab|, delta_ab^a = (F_a X_ab - x_ab) . x_ab / |x_ab|,  X_ab = X_b - X_a,  x_ab = x_b -
+//   x_a,
 // with M_ab the mean P-wave modulus rho c^2 of the two (Ganzenmueller uses Young's modulus).
 #pragma once
 
@@ -54,10 +55,10 @@ bool bonded_pair(const Particles<dim>& p, std::size_t a, std::size_t b) {
 /// One bond of a particle, as its rates and forces read it.
 template <int dim>
 struct Bond {
-  std::uint32_t other;     ///< the particle at the other end (index, ghosts included)
-  std::uint32_t entry;     ///< its entry in the neighbour lists (current distance, kernel)
-  Vec<dim> gradient;       ///< g_ab = grad_{X_a} W(|X_a - X_b|, h0_ab) [1/m^(dim+1)]
-  double hourglass_weight; ///< W(|X_ab|, h0_ab) / |X_ab|^2 [1/m^(dim+2)]
+  std::uint32_t other;      ///< the particle at the other end (index, ghosts included)
+  std::uint32_t entry;      ///< its entry in the neighbour lists (current distance, kernel)
+  Vec<dim> gradient;        ///< g_ab = grad_{X_a} W(|X_a - X_b|, h0_ab) [1/m^(dim+1)]
+  double hourglass_weight;  ///< W(|X_ab|, h0_ab) / |X_ab|^2 [1/m^(dim+2)]
 };
 
 /// What one bonded particle's bonds give in the rates loop.

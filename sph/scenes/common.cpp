@@ -14,8 +14,10 @@ namespace {
 void read_bond_numerics(const Scope& sph, MaterialNumerics& n) {
   // Ganzenmueller 2015's hourglass control on the bonds: alpha, with the P-wave modulus rho c^2
   // (docs/sph.md "Total-Lagrangian steel" for the value)
+  // Off by default: with alpha = 1 the 1:1 ring on its recorded load decelerated 7 % more than
+  // the FE to 60 us with a 10 % energy error; without, it stays within 1 % of the FE.
   n.hourglass_control =
-      sph.get({"hourglass control", 1.0, 0, 100, "-", "alpha of Ganzenmueller 2015 (bonds)"});
+      sph.get({"hourglass control", 0.0, 0, 100, "-", "alpha of Ganzenmueller 2015 (bonds)"});
   // The bonded particles' bulk viscosity: LS-DYNA's *CONTROL_BULK_VISCOSITY defaults, as the FE's
   n.bulk_viscosity_linear =
       sph.get({"bulk viscosity linear", 0.06, 0, 10, "-", "Q1, LS-DYNA default (bonds)"});
@@ -42,9 +44,8 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
   // material's particles from their initial places (sph/total_lagrangian.hpp, docs/sph.md
   // "Total-Lagrangian steel"), for strength materials.
   const std::string formulation = sph.get_string("formulation", "updated Lagrangian");
-  entry.numerics.total_lagrangian =
-      select_by_name(sph.path("formulation"), formulation,
-                     {"updated Lagrangian", "total Lagrangian"}) == 1;
+  entry.numerics.total_lagrangian = select_by_name(sph.path("formulation"), formulation,
+                                                   {"updated Lagrangian", "total Lagrangian"}) == 1;
   if (entry.numerics.total_lagrangian && !strength) {
     throw InputError(sph.path("formulation") + " = total Lagrangian needs a strength material (" +
                      scope.path("hardening") + " is none)");
@@ -53,9 +54,8 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
   // on by default for strength materials in the updated-Lagrangian formulation; the bonds have
   // no tensile instability.
   const bool tensile_instability = strength && !entry.numerics.total_lagrangian;
-  entry.numerics.artificial_stress =
-      sph.get({"artificial stress", tensile_instability ? 0.3 : 0.0, 0, 2, "-",
-               "epsilon of Gray et al. 2001"});
+  entry.numerics.artificial_stress = sph.get({"artificial stress", tensile_instability ? 0.3 : 0.0,
+                                              0, 2, "-", "epsilon of Gray et al. 2001"});
   if (entry.numerics.total_lagrangian && entry.numerics.artificial_stress > 0) {
     throw InputError(sph.path("artificial stress") +
                      " > 0 with the total-Lagrangian formulation: its bonds need none (set 0)");
