@@ -105,7 +105,7 @@ void Simulation<dim>::transfer(Archive& a) {
   // stress_over_rho2_, pressure_over_rho2_, has_artificial_stress_, the per-particle viscosity
   // coefficients. Fixed by the case: materials_, numerics_, boundaries_, settings_, kernel_.
   // uniform_fluid_ follows from the candidates (set at their build; recomputed on loading).
-  // The bonds (bonds_, bond_density_, torn_) are rebuilt every step from the particles' bond
+  // The bonds (bonds_, torn_) are rebuilt every step from the particles' bond
   // fields; hourglass_acceleration_ is stored (the next step's first half kick reads it).
   a.io(p_);
   search_.transfer(a);

@@ -161,6 +161,8 @@ class FailureOutput : public Output<dim> {
               JsonObject& summary) override {
     const std::vector<FailureRecord> records = gathered(sim.failures());
     summary.integer("n_failures", static_cast<std::int64_t>(records.size()));
+    summary.integer("n_torn", std::count_if(records.begin(), records.end(),
+                                            [](const FailureRecord& r) { return r.torn != 0; }));
     if (!ranks_.root()) return;
     AtomicFile f(path_);
     f.stream()
@@ -199,8 +201,11 @@ class FailureOutput : public Output<dim> {
     const double tt = s * s * t[0] + c * c * t[1] - 2 * c * s * t[3];
     const double rz = c * t[4] + s * t[5];
     out << r.id << ',' << roles[static_cast<int>(r.role)] << ','
-        << sim.materials()[r.material]->name() << ',' << (damage ? damage->name() : "none") << ','
-        << r.time << ',' << std::hypot(r.position[0], r.position[1]) << ',' << theta << ','
+        << sim.materials()[r.material]->name() << ','
+        << (r.torn   ? "torn"
+            : damage ? damage->name()
+                     : "none")
+        << ',' << r.time << ',' << std::hypot(r.position[0], r.position[1]) << ',' << theta << ','
         << r.position[2] << ',' << std::hypot(r.initial_position[0], r.initial_position[1]) << ','
         << std::atan2(r.initial_position[1], r.initial_position[0]) << ',' << r.initial_position[2]
         << ',' << r.triaxiality << ',' << r.equivalent_stress << ',' << r.pressure << ','

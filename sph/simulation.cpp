@@ -454,7 +454,6 @@ void Simulation<dim>::compute_rates() {
   max_mu_.assign(n, 0.0);
   stress_power_.resize(n);
   const PairInputs<dim> others = bonds_.others(in);
-  bond_density_.resize(n);
   torn_.assign(n, 0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < n; ++a) {
@@ -537,10 +536,11 @@ void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<d
   p_.velocity_gradient[a] = r.velocity_gradient;
   p_.deformation_gradient[a] = r.deformation_gradient;
   p_.bond_reach[a] = bond_search_radius(r.longest_bond);
-  torn_[a] = r.inverted || bonds_.detached(a);
-  bond_density_[a] =
-      torn_[a] ? rho : p_.mass[a] / (p_.reference_volume[a] * r.deformation_gradient.determinant());
-  p_.density_rate[a] = 0;  // rho follows from F
+  torn_[a] = r.torn || bonds_.detached(a);
+  // Continuity with the bonds' L, not rho0 / det F: when a neighbour fails, the bonds' stencil
+  // changes and F jumps (the motion around a crack is not affine); rho, and with it the EOS
+  // pressure, must not (a 1 % jump of det F is 1.6 GPa in the steel).
+  p_.density_rate[a] = torn_[a] ? 0.0 : -rho * r.velocity_gradient.trace();
   // de/dt = P : dF / rho0 = sigma : L / rho over the bonds (to which the trapezoidal rule
   // applies), and Eq. 1's sum over the other pairs with the contact stress
   const Tensor3 power = r.velocity_gradient / rho;
@@ -564,11 +564,7 @@ void Simulation<dim>::update_materials(double dt) {
     if (!p_.active[a]) continue;
     try {
       // rho' / rho constant over the step, integrated exactly: the density stays positive.
-      if (p_.bonded[a]) {
-        p_.density[a] = bond_density_[a];
-      } else {
-        p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
-      }
+      p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
         const double h0 = settings_.smoothing_factor * settings_.particle_spacing;
@@ -637,6 +633,7 @@ void Simulation<dim>::record_failure(std::size_t a, const StressUpdate& u) {
     r.initial_position[d] = p_.initial_position[a][d];
   }
   const MaterialState& state = p_.history[a];
+  r.torn = p_.bonded[a] && torn_[a];
   r.triaxiality = u.triaxiality;
   r.equivalent_stress = u.equivalent_stress;
   r.pressure = -u.triaxiality * u.equivalent_stress;  // eta = -p / sigma_eq (Eq. 17)

@@ -159,6 +159,9 @@ struct FailureRecord {
   /// Cauchy stress at the start of the failing step, the last one the intact particle carried
   /// (xx, yy, zz, xy, xz, yz) [Pa]
   std::array<double, 6> last_stress{};
+  /// 1: a bonded particle cut out of its body (F inverted or compressed below a stretch of 0.2,
+  /// or its bonds no longer spanning the space; sph/total_lagrangian.hpp), not by its damage
+  std::uint8_t torn = 0;
   int product_neighbours = 0;  ///< neighbours of role explosive within the support (mixing)
   int neighbours = 0;          ///< all neighbours within the support
 };
@@ -325,8 +328,7 @@ class Simulation {
   // Total-Lagrangian bonds (sph/total_lagrangian.hpp); all empty without such a material.
   bool has_bonds_ = false;  ///< some material is total-Lagrangian
   BondNetwork<dim> bonds_;
-  std::vector<double> bond_density_;  ///< per real particle: rho0 / det F (rates loop)
-  std::vector<std::uint8_t> torn_;    ///< per real particle: F inverted or K singular
+  std::vector<std::uint8_t> torn_;  ///< per real particle: F inverted or K singular
   /// Per real particle, from the forces loop; kept to the next step's first half kick (its work)
   std::vector<Vec<dim>> hourglass_acceleration_;
   double hourglass_work_ = 0;  ///< [J] EnergyBalance::hourglass_work

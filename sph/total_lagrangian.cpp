@@ -14,6 +14,12 @@ namespace {
 /// edge, 1/8 at a corner of a cube; the discrete sums are larger).
 constexpr double kDetachedCorrection = 0.02;
 
+/// Below this smallest stretch of F a particle's bonds no longer describe a body (the ring's
+/// wall thins to about half; a particle compressed fivefold is an artefact of the corner flow):
+/// it is cut out, as the FE erodes an inverted element. Its time step would otherwise set the
+/// run's (h0 lambda_min: 1.6 ns at 87 us in the 1:1 ring against 40 ns updated-Lagrangian).
+constexpr double kTornStretch = 0.2;
+
 /// The smallest singular value of a dim x dim matrix.
 template <int dim>
 double smallest_singular_value(const Eigen::Matrix<double, dim, dim>& m) {
@@ -152,8 +158,8 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
   const double det = f.determinant();
   r.longest_bond = std::sqrt(longest2);
   r.deformation_gradient = padded<dim>(f);
-  if (!(det > 0)) {
-    r.inverted = true;
+  if (!(det > 0) || smallest_singular_value<dim>(f) < kTornStretch) {
+    r.torn = true;
     return r;
   }
   r.velocity_gradient.template topLeftCorner<dim, dim>() =

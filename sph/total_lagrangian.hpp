@@ -15,7 +15,7 @@
 // With X the initial places, V0 the initial volumes and g_ab = grad_X W(|X_a - X_b|, h0_ab):
 //   K_a  = sum_b V0_b (X_b - X_a) (x) g_ab               (kernel-gradient correction, ~ I inside)
 //   F_a  = sum_b V0_b (x_b - x_a) (x) g_ab K_a^-1        (deformation gradient: exact for linear x)
-//   dF_a = sum_b V0_b (v_b - v_a) (x) g_ab K_a^-1,  L_a = dF_a F_a^-1,  rho_a = rho0_a / det F_a
+//   dF_a = sum_b V0_b (v_b - v_a) (x) g_ab K_a^-1,  L_a = dF_a F_a^-1,  d rho_a/dt = -rho_a tr L_a
 //   m_a dv_a/dt = sum_b V0_a V0_b (P_a K_a^-T + P_b K_b^-T) g_ab,  P = det F sigma F^-T
 // The force is minus the gradient of sum_a V0_a psi(F_a), so it conserves momentum pair by pair
 // and, with de_a/dt = P_a : dF_a / rho0_a = sigma_a : L_a / rho_a, energy (Bonet & Lok 1999;
@@ -66,7 +66,8 @@ struct BondRates {
   Tensor3 deformation_gradient = Tensor3::Identity();  ///< F (dim block; identity beyond)
   Tensor3 velocity_gradient = Tensor3::Zero();         ///< L = dF F^-1
   double longest_bond = 0;                             ///< max |x_b - x_a| [m]
-  bool inverted = false;  ///< det F <= 0: the particle is torn out of its body
+  /// det F <= 0 or a stretch of F below 0.2: the particle is torn out of its body
+  bool torn = false;
 };
 
 /// What one bonded particle's bonds give in the forces loop [m/s^2].

@@ -4,7 +4,7 @@
 // exact for linear fields), whatever the stretch; the hourglass control is then zero; the bond
 // forces conserve momentum and their power is minus the stress power sum_a V0_a P_a : dF_a for
 // any stresses and velocities (the discrete identity that conserves energy); a failed particle's
-// bonds are gone.
+// bonds are gone; a particle compressed fivefold or inverted is torn out.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -90,11 +90,25 @@ TEST(Bonds, AffineMotionGivesExactDeformationAndVelocityGradient) {
   for (std::size_t n = 0; n < block.p.size(); ++n) {
     ASSERT_FALSE(block.bonds.detached(n)) << "particle " << n;
     const BondRates r = bond_rates(in, block.p, block.bonds, n);
-    ASSERT_FALSE(r.inverted);
+    ASSERT_FALSE(r.torn);
     EXPECT_LT((r.deformation_gradient - a).norm(), 1e-10 * a.norm()) << "particle " << n;
     EXPECT_LT((r.velocity_gradient - expected_l).norm(), 1e-9 * expected_l.norm())
         << "particle " << n;
   }
+}
+
+TEST(Bonds, AParticleCompressedFivefoldIsTornOut) {
+  // The wall thins to about half; below a stretch of 0.2 the bonds are an artefact
+  // (total_lagrangian.cpp, kTornStretch). Inverted (det F < 0) is torn too.
+  for (const double stretch : {0.15, -0.5}) {
+    const Eigen::Matrix3d a = Eigen::Vector3d(1.3, stretch, 1.0).asDiagonal();
+    const Block block(a, Eigen::Matrix3d::Zero());
+    const PairInputs<kDim> in = block.inputs();
+    for (std::size_t n = 0; n < block.p.size(); ++n)
+      EXPECT_TRUE(bond_rates(in, block.p, block.bonds, n).torn) << "stretch " << stretch;
+  }
+  const Block intact(Eigen::Vector3d(1.3, 0.3, 1.0).asDiagonal(), Eigen::Matrix3d::Zero());
+  EXPECT_FALSE(bond_rates(intact.inputs(), intact.p, intact.bonds, 100).torn);
 }
 
 TEST(Bonds, HourglassControlIsZeroForAnAffineMotion) {
