@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Same answers on 1 and 2 MPI ranks (issue 6, docs/sph.md "Distributed runs").
 
-    check_ranks.py EXE SOURCE_DIR WORK_DIR ring|sod
+    check_ranks.py EXE SOURCE_DIR WORK_DIR ring|bonds|sod
 
 ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm with its charge extensions cut to 12 mm
       (as tests/sph/check_restart.py) to 80 us, where it has broken into pieces (6 at 70 us),
@@ -27,6 +27,12 @@ ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm with its charge extensions 
           every particle present exactly once (ids 0..n-1 once each, n from summary.json),
           positions and fragment ids equal to the 1-rank snapshot's, particle by particle;
           every DataItem of its XDMF grid names a dataset of the stated shape, n rows.
+bonds: the same ring with total-Lagrangian steel (steel/sph/formulation, docs/sph.md
+      "Total-Lagrangian steel") to 40 us, where its bonds have broken (failures, torn or by
+      damage): on 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x 1 thread (repartitioning at
+      every rebuild). Bonds are found per step from the neighbour lists, which reach further for
+      stretched particles (also across ranks): history.csv, failures.csv, fragments.csv and
+      fragment_count.csv byte-identical in the three runs, some particles failed, mass conserved.
 sod:  the Sod shock tube (cases/verify_sod.prm, walls at both ends) at dx = 2.5e-3 m on 2 ranks
       against the exact Riemann solution (compare/exact_riemann.py, L1 errors as in
       tests/sph/check_sod.py): L1(density) < 0.02 (the limit check_sod applies at its finest
@@ -123,6 +129,32 @@ def ring(exe, source, work):
     return failures
 
 
+def bonds(exe, source, work):
+    case = source / "cases" / "ring_1x1.prm"
+    args = ("--dx", "3e-3", "--end-time", "40e-6", "--set", "ring/charge extension left=12e-3",
+            "--set", "ring/charge extension right=12e-3",
+            "--set", "steel/sph/formulation=total Lagrangian",
+            "--set", "steel/sph/artificial stress=0")
+    serial, threads, ranks = work / "bonds_1x1", work / "bonds_1x2", work / "bonds_2x1"
+    s1 = run(exe, case, serial, *args, ranks=1)
+    run(exe, case, threads, *args, "--threads", "2", ranks=1)
+    s2 = run(exe, case, ranks, *args, "--set", "load imbalance limit=1", ranks=2)
+    failures = []
+    print(f"bonds: {s1['n_failures']} failures ({s1['n_torn']} torn), {s1['n_fragments']} "
+          f"fragment(s), dust {s1['dust_mass_kg']:.4g} kg; 2 ranks: {s2['n_failures']} failures")
+    if s1["n_failures"] < 1:
+        failures.append("no particle failed: bond breaking not tested")
+    for name in ("history.csv", "failures.csv", "fragments.csv", "fragment_count.csv"):
+        for other in (threads, ranks):
+            if (serial / name).read_bytes() != (other / name).read_bytes():
+                failures.append(f"{name} differs between {serial.name} and {other.name}")
+    f = np.genfromtxt(ranks / "fragments.csv", delimiter=",", names=True)
+    accounted = np.sum(np.atleast_1d(f["mass_kg"])) + s2["dust_mass_kg"]
+    if abs(accounted - s2["ring_mass_kg"]) > 1e-6 * s2["ring_mass_kg"]:  # csv has 10 digits
+        failures.append(f"fragments + dust = {accounted} kg, ring mass {s2['ring_mass_kg']} kg")
+    return failures
+
+
 def sod(exe, source, work):
     sys.path.insert(0, str(source / "compare"))
     sys.path.insert(0, str(source / "tests" / "sph"))
@@ -145,7 +177,7 @@ def sod(exe, source, work):
 def main():
     exe, source, work, which = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3]), sys.argv[4]
     work.mkdir(parents=True, exist_ok=True)
-    return finish({"ring": ring, "sod": sod}[which](exe, source, work))
+    return finish({"ring": ring, "bonds": bonds, "sod": sod}[which](exe, source, work))
 
 
 if __name__ == "__main__":
