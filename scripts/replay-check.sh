@@ -13,6 +13,9 @@
 # Writes out/replay_check/h<SIZE>_t<END>_<DAMAGE>/<ring>/{charge,sph,fem_h<S>...,fem_table,compare}
 # (compare/: expansion and hoop-stress plots and metrics, tracers.png and tracers.md). About 3 min
 # per ring at 1.5 mm to 30 us on 2 cores.
+# Environment: RINGFRAG_SKIP_BUILD=1 uses build/bin as it is (no cmake --build, e.g. in a worktree
+# whose build/ is not its own); RINGFRAG_THREADS (SPH threads, default 2) and RINGFRAG_RANKS (FE
+# MPI ranks, default 2); RINGFRAG_SKIP_TABLE=1 leaves out the bore-and-end-table FE variant.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 size="${1:-1.5e-3}"
@@ -21,7 +24,10 @@ end="${3:-30e-6}"
 damage="${4:-none}"
 fe_sizes="${5:-$size}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-cmake --build build -j"$(nproc)" --target ringfrag-sph ringfrag-fem >/dev/null
+[ "${RINGFRAG_SKIP_BUILD:-0}" = 1 ] ||
+  cmake --build build -j"$(nproc)" --target ringfrag-sph ringfrag-fem >/dev/null
+threads="${RINGFRAG_THREADS:-2}"
+ranks="${RINGFRAG_RANKS:-2}"
 out=out/replay_check/h${size}_t${end}_${damage}
 options=(--end-time "$end")
 [ "$damage" = case ] || options+=(--set "steel/damage=$damage")
@@ -31,7 +37,7 @@ for ring in $rings; do
   echo "== ring $ring: SPH on its charge (recording), size $size m, damage $damage"
   # A completed recording is reused (an interrupted run also writes a summary: not that one).
   grep -q '"status": "completed"' "$dir/charge/summary.json" 2>/dev/null ||
-    build/bin/ringfrag-sph "cases/ring_${ring}.prm" --dx "$size" --threads 2 --no-plot \
+    build/bin/ringfrag-sph "cases/ring_${ring}.prm" --dx "$size" --threads "$threads" --no-plot \
       "${options[@]}" -o "$dir/charge" | tail -1
   recorded=$PWD/$dir/charge
   load=("${options[@]}" --set "bore/loading=recorded load" --set "bore/load file=$recorded/ring_load.csv")
@@ -39,18 +45,20 @@ for ring in $rings; do
     --set "bore/end loading=table" --set "bore/end table lower=$recorded/end_pressure_lower.csv"
     --set "bore/end table upper=$recorded/end_pressure_upper.csv")
   echo "== ring $ring: the ring alone on the recorded ring load: SPH, FE (h = $fe_sizes)"
-  build/bin/ringfrag-sph "cases/ring_${ring}_pressure.prm" --dx "$size" --threads 2 --no-plot \
+  build/bin/ringfrag-sph "cases/ring_${ring}_pressure.prm" --dx "$size" --threads "$threads" --no-plot \
     "${load[@]}" -o "$dir/sph" | tail -1
   runs=("$dir/charge" "$dir/sph") labels=(--label "SPH, charge" --label "SPH, replay")
   for h in $fe_sizes; do
-    mpirun --oversubscribe -np 2 build/bin/ringfrag-fem "cases/ring_${ring}_pressure.prm" \
+    mpirun --oversubscribe -np "$ranks" build/bin/ringfrag-fem "cases/ring_${ring}_pressure.prm" \
       --h "$h" "${load[@]}" -o "$dir/fem_h$h" | tail -2 | head -1
     runs+=("$dir/fem_h$h") labels+=(--label "FE h=$h, replay")
   done
-  echo "== ring $ring: FE on the bore and end tables (the variant), h = $size"
-  mpirun --oversubscribe -np 2 build/bin/ringfrag-fem "cases/ring_${ring}_pressure.prm" \
-    --h "$size" "${table[@]}" -o "$dir/fem_table" | tail -2 | head -1
-  runs+=("$dir/fem_table") labels+=(--label "FE, bore and end tables")
+  if [ "${RINGFRAG_SKIP_TABLE:-0}" != 1 ]; then
+    echo "== ring $ring: FE on the bore and end tables (the variant), h = $size"
+    mpirun --oversubscribe -np "$ranks" build/bin/ringfrag-fem "cases/ring_${ring}_pressure.prm" \
+      --h "$size" "${table[@]}" -o "$dir/fem_table" | tail -2 | head -1
+    runs+=("$dir/fem_table") labels+=(--label "FE, bore and end tables")
+  fi
   /usr/bin/python3 compare/ringfrag-compare "${runs[@]}" "${labels[@]}" -o "$dir/compare" |
     grep -v '^$'
   /usr/bin/python3 compare/tracer_compare.py "${runs[@]}" "${labels[@]}" -o "$dir/compare"
