@@ -142,11 +142,8 @@ TimeStepLimit Simulation<dim>::time_step() const {
     const double c = p_.sound_speed[a];
     double h = p_.smoothing_length[a];
     if (p_.bonded[a]) {  // bonds compressed to lambda_min of their length: h0 lambda_min
-      const Tensor3& f = p_.deformation_gradient[a];
-      Eigen::SelfAdjointEigenSolver<Tensor3> stretch;
-      stretch.computeDirect(f.transpose() * f, Eigen::EigenvaluesOnly);
-      h = std::min(
-          h, p_.reference_smoothing_length[a] * std::sqrt(std::max(stretch.eigenvalues()[0], 0.0)));
+      h = std::min(h,
+                   p_.reference_smoothing_length[a] * smallest_stretch(p_.deformation_gradient[a]));
     }
     // Monaghan 1992: dt = CFL h / (c + 1.2 (alpha c + beta max|mu|)).
     const double signal = c + 1.2 * (n.viscosity_linear * c + n.viscosity_quadratic * max_mu_[a]);
@@ -768,24 +765,23 @@ double Simulation<dim>::load_work(double half_dt) const {
   // The work of the loads over one half kick v -> v + half_dt a, with the velocity's mean over
   // it: exactly the kinetic energy the loads alone would give (velocity Verlet).
   if (!has_loads()) return 0.0;
-  double work = 0;
-  for (std::size_t a = 0; a < p_.n_real; ++a) {
-    if (!p_.active[a] || p_.fixed[a]) continue;
-    const Vec<dim> force = p_.mass[a] * load_acceleration(a);
-    work += half_dt * force.dot(p_.velocity[a] + 0.5 * half_dt * p_.acceleration[a]);
-  }
-  return work;
+  return half_kick_work(half_dt, [this](std::size_t a) { return load_acceleration(a); });
 }
 
 template <int dim>
 double Simulation<dim>::hourglass_work(double half_dt) const {
-  // As load_work: v -> v + half_dt a with the velocity's mean over the half kick.
   if (hourglass_acceleration_.size() != p_.n_real) return 0.0;  // none yet
+  return half_kick_work(half_dt, [this](std::size_t a) { return hourglass_acceleration_[a]; });
+}
+
+template <int dim>
+template <class Acceleration>
+double Simulation<dim>::half_kick_work(double half_dt, Acceleration&& part) const {
   double work = 0;
   for (std::size_t a = 0; a < p_.n_real; ++a) {
     if (!p_.active[a] || p_.fixed[a]) continue;
-    work += half_dt * p_.mass[a] *
-            hourglass_acceleration_[a].dot(p_.velocity[a] + 0.5 * half_dt * p_.acceleration[a]);
+    const Vec<dim> force = p_.mass[a] * part(a);
+    work += half_dt * force.dot(p_.velocity[a] + 0.5 * half_dt * p_.acceleration[a]);
   }
   return work;
 }

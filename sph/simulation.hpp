@@ -284,6 +284,11 @@ class Simulation {
   double load_work(double half_dt) const;
   /// The work of the bonds' hourglass control over a half kick [J].
   double hourglass_work(double half_dt) const;
+  /// The work over one half kick v -> v + half_dt a of the part(a) of each particle's
+  /// acceleration, with the velocity's mean over it: exactly the kinetic energy that part alone
+  /// would give (velocity Verlet) [J].
+  template <class Acceleration>
+  double half_kick_work(double half_dt, Acceleration&& part) const;
   /// Periodic wrap of the positions; particles outside the domain box are removed.
   void wrap_and_remove_escaped();
   void check_state() const;

@@ -20,18 +20,6 @@ constexpr double kDetachedCorrection = 0.02;
 /// run's (h0 lambda_min: 1.6 ns at 87 us in the 1:1 ring against 40 ns updated-Lagrangian).
 constexpr double kTornStretch = 0.2;
 
-/// The smallest singular value of a dim x dim matrix.
-template <int dim>
-double smallest_singular_value(const Eigen::Matrix<double, dim, dim>& m) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, dim, dim>> solver;
-  if constexpr (dim > 1) {
-    solver.computeDirect(m.transpose() * m, Eigen::EigenvaluesOnly);
-  } else {
-    solver.compute(m.transpose() * m, Eigen::EigenvaluesOnly);
-  }
-  return std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
-}
-
 /// The rest of the particle's margin on its longest bond in the search radius: the radius is
 /// half the longest bond times this, so a bond is found again after it stretches by up to 5 %
 /// within one step (far more than a step's strain).
@@ -63,8 +51,15 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
                              const double* gradient_factor, std::size_t first_boundary_ghost,
                              const Kernel<dim>& kernel) {
   const std::size_t n = p.n_real;
-  const auto is_bond = [&](std::size_t a, std::size_t b) {
-    return b < first_boundary_ghost && bonded_pair(p, a, b);
+  // Entry k of a's list: a bond, another pair within the kernel support, or neither (the lists
+  // reach further than the kernel for a particle with stretched bonds: a pair beyond 2 h_ab adds
+  // nothing to Eq. 1's sums but its approach rate to the time step).
+  enum class Pair { bond, other, beyond };
+  const auto classify = [&](std::size_t a, std::size_t k) {
+    const std::size_t b = search[k];
+    if (b < first_boundary_ghost && bonded_pair(p, a, b)) return Pair::bond;
+    const double support = p.smoothing_length[a] + p.smoothing_length[b];
+    return search.distance2(k) < support * support ? Pair::other : Pair::beyond;
   };
   bond_offset_.assign(n + 1, 0);
   other_offset_.assign(n + 1, 0);
@@ -72,12 +67,9 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
   for (std::size_t a = 0; a < n; ++a) {
     if (!p.active[a] || !p.bonded[a]) continue;
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
-      const std::size_t b = search[k];
-      const double support = p.smoothing_length[a] + p.smoothing_length[b];
-      if (is_bond(a, b))
-        ++bond_offset_[a + 1];
-      else if (search.distance2(k) < support * support)
-        ++other_offset_[a + 1];
+      const Pair kind = classify(a, k);
+      if (kind == Pair::bond) ++bond_offset_[a + 1];
+      if (kind == Pair::other) ++other_offset_[a + 1];
     }
   }
   for (std::size_t a = 0; a < n; ++a) {
@@ -98,11 +90,9 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
     Eigen::Matrix<double, dim, dim> correction = Eigen::Matrix<double, dim, dim>::Zero();
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
       const std::uint32_t b = search[k];
-      if (!is_bond(a, b)) {
-        // (the lists reach further than the kernel for a particle with stretched bonds: a pair
-        // beyond 2 h_ab adds nothing to Eq. 1's sums but its approach rate to the time step)
-        const double support = p.smoothing_length[a] + p.smoothing_length[b];
-        if (search.distance2(k) >= support * support) continue;
+      const Pair kind = classify(a, k);
+      if (kind == Pair::beyond) continue;
+      if (kind == Pair::other) {
         other_neighbour_[ko] = b;
         other_distance2_[ko] = search.distance2(k);
         other_gradient_factor_[ko++] = gradient_factor[k];
@@ -120,7 +110,7 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
       bond.hourglass_weight = kernel.value(std::sqrt(r2), h0) / std::max(r2, 1e-300);
       correction += volume[b] * reference * bond.gradient.transpose();
     }
-    if (smallest_singular_value<dim>(correction) > kDetachedCorrection) {
+    if (smallest_stretch(padded<dim>(correction)) > kDetachedCorrection) {
       correction_inverse_[a] = padded<dim>(correction.inverse());
     } else {
       detached_[a] = 1;
@@ -158,7 +148,7 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
   const double det = f.determinant();
   r.longest_bond = std::sqrt(longest2);
   r.deformation_gradient = padded<dim>(f);
-  if (!(det > 0) || smallest_singular_value<dim>(f) < kTornStretch) {
+  if (!(det > 0) || smallest_stretch(r.deformation_gradient) < kTornStretch) {
     r.torn = true;
     return r;
   }
@@ -207,6 +197,13 @@ Tensor3 bond_stress_of(const Tensor3& cauchy_stress, const Tensor3& deformation_
   const Tensor3 inverse_transpose = deformation_gradient.inverse().transpose();
   return deformation_gradient.determinant() * cauchy_stress * inverse_transpose *
          correction_inverse.transpose();
+}
+
+double smallest_stretch(const Tensor3& deformation_gradient) {
+  Eigen::SelfAdjointEigenSolver<Tensor3> solver;
+  solver.computeDirect(deformation_gradient.transpose() * deformation_gradient,
+                       Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
 }
 
 double bulk_viscosity(double density, double length, double sound_speed, double divergence,

@@ -128,6 +128,10 @@ BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Parti
 /// with a margin for one step's stretch [m].
 double bond_search_radius(double longest_bond);
 
+/// The smallest singular value of a 3x3 tensor (padded to 3x3 with the identity in 1D / 2D): the
+/// smallest stretch of a deformation gradient [-].
+double smallest_stretch(const Tensor3& deformation_gradient);
+
 /// The bulk viscosity q [Pa] of a particle compressing at tr L < 0 (0 otherwise): density
 /// [kg/m^3], length l [m], sound speed [m/s], Q1 (linear), Q2 (quadratic).
 double bulk_viscosity(double density, double length, double sound_speed, double divergence,
