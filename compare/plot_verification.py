@@ -9,8 +9,9 @@ it the oscillating plate and the Taylor bar):
         [--only sod,plate,detonation,gurney,oscillating,taylor]
 
 Runs the cases itself (single-threaded, --no-plot, outputs under --work) and writes
-    sph_sod.png           density, velocity, pressure at t = 0.2 for dx = 5, 2.5, 1.25 mm
-                          against the exact Riemann solution (compare/exact_riemann.py)
+    sph_sod.png           density, velocity, pressure at t = 0.2 for dx = 2.5, 0.625, 0.3125 mm
+                          (summation density, the case's) and 0.3125 mm with the continuity
+                          density, against the exact Riemann solution (compare/exact_riemann.py)
     sph_plate_impact.png  pressure profiles at t = 1 us for 200, 500, 1000 m/s against
                           rho0 U_s u_p with U_s = c0 + S1 u_p
     sph_detonation.png    pressure profiles at t = 10 us for dx = 1 ... 0.125 mm with the case
@@ -58,20 +59,31 @@ def sorted_profile(out):
 
 
 def plot_sod(exe, work, figures):
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    fig, axes = plt.subplots(1, 4, figsize=(16, 3.8))
     xs = np.linspace(-0.5, 0.5, 2001)
     exact = exact_riemann.sample(xs, 0.2)
     names = [("density_kgpm3", "density"), ("velocity_mps", "velocity"), ("pressure_pa", "pressure")]
-    for ax, (_, label), e in zip(axes, names, exact):
+    for ax, (_, label), e in zip(axes, names + [("pressure_pa", "pressure, star region")],
+                                 list(exact) + [exact[2]]):
         ax.plot(xs, e, "k-", lw=1.2, label="exact")
         ax.set_xlabel("x")
         ax.set_title(label)
-    for dx, style in ((5e-3, "C0."), (2.5e-3, "C1."), (1.25e-3, "C2.")):
-        p = sorted_profile(run(exe, "verify_sod.prm", work / f"sod_{dx:g}", "--dx", repr(dx)))
-        for ax, (column, _) in zip(axes, names):
-            ax.plot(p["x_m"], p[column], style, ms=2.5, label=f"SPH dx = {dx * 1e3:g} mm")
-    axes[0].legend(fontsize=8)
-    fig.suptitle("Sod shock tube, t = 0.2 (cases/verify_sod.prm)")
+    runs = [((2.5e-3,), "C0.", "summation (the case)"), ((0.625e-3,), "C1.", "summation (the case)"),
+            ((0.3125e-3,), "C2.", "summation (the case)"),
+            ((0.3125e-3, "--set", "fluid density=continuity"), "C3.", "continuity (Eq. 1)")]
+    for args, style, density in runs:
+        dx = args[0]
+        tag = "_continuity" if len(args) > 1 else ""
+        p = sorted_profile(run(exe, "verify_sod.prm", work / f"sod_{dx:g}{tag}", "--dx", repr(dx),
+                               *args[1:]))
+        label = f"SPH dx = {dx * 1e3:g} mm, {density}"
+        for ax, (column, _) in zip(axes, names + [("pressure_pa", "")]):
+            ax.plot(p["x_m"], p[column], style, ms=2.5, label=label)
+    axes[3].set_xlim(-0.05, 0.4)
+    axes[3].set_ylim(0.27, 0.33)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("Sod shock tube, t = 0.2 (cases/verify_sod.prm): the continuity density holds a "
+                 "pressure jump at the contact")
     fig.tight_layout()
     fig.savefig(figures / "sph_sod.png", dpi=120)
     plt.close(fig)

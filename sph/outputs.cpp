@@ -256,6 +256,7 @@ void SnapshotOutput<dim>::at_snapshot(const Simulation<dim>& sim, const Fragment
                 {{"velocity", 3, v.data()},
                  {"density", 1, p.density.data()},
                  {"pressure", 1, p.pressure.data()},
+                 {"specific_energy", 1, p.specific_energy.data()},
                  {"stress", 9, stress.data()},
                  {"plastic_strain", 1, eps.data()},
                  {"damage", 1, damage.data()},

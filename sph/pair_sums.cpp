@@ -68,6 +68,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {};
+  const double volume_form = in.interface_volume_form;
   double divergence = 0, heating = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
@@ -86,8 +87,11 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       dv_grad += dv[d] * grad[d];
     }
     const double mb = mass[b], vb = volume[b];
+    // m_b, or m_b rho_a / rho_b across an interface in the volume form
+    const double form = material_of[b] == material ? 0.0 : volume_form;
+    const double weight = mb * (1.0 + form * (centre.rho / density[b] - 1.0));
     for (int i = 0; i < dim; ++i)
-      for (int j = 0; j < dim; ++j) weighted[i * dim + j] += mb * dv[i] * grad[j];
+      for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
     divergence += vb * dv_grad;
     if constexpr (solid) {
       const double same = material_of[b] == material ? vb : 0.0;  // V_b or 0, no branch
@@ -125,6 +129,9 @@ template <int dim>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
+  const int material = in.material[a];
+  const int* material_of = in.material;
+  const double volume_form = in.interface_volume_form;
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *alpha = in.viscosity_linear,
@@ -151,11 +158,16 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
         pair_detail::viscosity(mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
                                0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
     const double* stress_b = stress_over_rho2 + 9 * static_cast<std::size_t>(b);
+    // the volume form across an interface: m_b (S_a rho_a / rho_b + S_b rho_b / rho_a)
+    const double form = material_of[b] == material ? 0.0 : volume_form;
+    const double ratio = centre.rho / density[b];
+    const double weight_a = 1.0 + form * (ratio - 1.0);
+    const double weight_b = 1.0 + form * (1.0 / ratio - 1.0);
     for (int i = 0; i < dim; ++i) {
       double pair = -pi_ab * grad[i];
-      for (int j = 0; j < dim; ++j) pair += stress_b[i + 3 * j] * grad[j];
+      for (int j = 0; j < dim; ++j) pair += weight_b * stress_b[i + 3 * j] * grad[j];
       acceleration[i] += pair;
-      mass_gradient[i] += grad[i];
+      mass_gradient[i] += weight_a * grad[i];
     }
     flagged += flag[b];
   }

@@ -200,6 +200,7 @@ void Simulation<dim>::step(double dt) {
   }
   select_neighbours();  // also stores the pair kernel gradients for the rates and the forces
   build_bonds();
+  compute_summation_density();
   profile_.neighbours += seconds_since(start);
 
   start = Clock::now();
@@ -393,6 +394,26 @@ void Simulation<dim>::refresh_ghosts(GhostUpdate changed) {
 }
 
 template <int dim>
+void Simulation<dim>::compute_summation_density() {
+  if (!settings_.fluid_summation_density) return;
+  const std::size_t n = p_.n_real;
+  summation_density_.assign(n, 0.0);  // 0: by the continuity equation
+  const double* r2 = search_.distance2_data();
+  const std::uint32_t* neighbour = search_.neighbour_data();
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!p_.active[a] || materials_[p_.material[a]]->hardening()) continue;
+    const double h_a = p_.smoothing_length[a];
+    double number_density = kernel_.value(0.0, h_a);
+    for (std::size_t k = search_.begin(a); k < search_.end(a); ++k) {
+      const double h_ab = 0.5 * (h_a + p_.smoothing_length[neighbour[k]]);
+      number_density += kernel_.value(std::sqrt(r2[k]), h_ab);
+    }
+    summation_density_[a] = p_.mass[a] * number_density;
+  }
+}
+
+template <int dim>
 void Simulation<dim>::flag_artificial_stress() {
   has_artificial_stress_.resize(p_.size());
 #pragma omp parallel for
@@ -433,6 +454,7 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
   in.kernel = settings_.kernel;
   in.particle_spacing = settings_.particle_spacing;
   in.artificial_stress_across_materials = settings_.artificial_stress_across_materials ? 1.0 : 0.0;
+  in.interface_volume_form = settings_.interface_volume_form ? 1.0 : 0.0;
   in.neighbour = search_.neighbour_data();
   in.distance2 = search_.distance2_data();
   in.gradient_factor = pair_gradient_.data();
@@ -560,8 +582,12 @@ void Simulation<dim>::update_materials(double dt) {
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a]) continue;
     try {
-      // rho' / rho constant over the step, integrated exactly: the density stays positive.
-      p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
+      const double old_density = p_.density[a];
+      if (!summation_density_.empty() && summation_density_[a] > 0) {
+        p_.density[a] = summation_density_[a];
+      } else {  // rho' / rho constant over the step, integrated exactly: rho stays positive.
+        p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
+      }
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
         const double h0 = settings_.smoothing_factor * settings_.particle_spacing;
@@ -591,7 +617,11 @@ void Simulation<dim>::update_materials(double dt) {
                                         n.bulk_viscosity_quadratic);
         p_.stress[a] -= q * Tensor3::Identity();
       }
-      p_.specific_energy[a] += 0.5 * dt * contract(p_.stress[a] - old_stress, stress_power_[a]);
+      // The forces of the second half kick use sigma^{n+1} / rho^{n+1}^2 (Eq. 1), the rates
+      // sigma^n / rho^n^2; the bonds' forces do not divide by rho.
+      const double ratio = p_.bonded[a] ? 1.0 : old_density / p_.density[a];
+      p_.specific_energy[a] +=
+          0.5 * dt * contract(ratio * ratio * p_.stress[a] - old_stress, stress_power_[a]);
       if (p_.bonded[a]) {
         p_.bonded[a] = !p_.history[a].failed;  // a failed particle loses its bonds
         set_bond_stress(a);

@@ -23,8 +23,8 @@
 // which conserves total energy with the momentum equation. Particle sums are gathered per
 // particle in a fixed neighbour order, so results do not depend on the number of threads.
 #pragma once
-
 #include <array>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <string>
@@ -119,6 +119,16 @@ struct SimulationSettings {
   /// too (the study's SPH: every pair); false: within each material only (docs/sph.md, "The
   /// dust: what fails and why").
   bool artificial_stress_across_materials = true;
+  /// A fluid's density from the particles' arrangement, rho_a = m_a sum_b W_ab over every
+  /// neighbour and itself (the number density of Hu & Adams 2006, which fills a kernel that
+  /// reaches into another material), instead of the continuity equation of Eq. 1 (docs/sph.md,
+  /// "Contact discontinuities"). Strength materials keep the continuity equation.
+  bool fluid_summation_density = false;
+  /// Pairs of particles of two materials in the volume form (sigma_a + sigma_b) / (rho_a rho_b)
+  /// instead of Eq. 1's sigma_a / rho_a^2 + sigma_b / rho_b^2, with the energy equation of that
+  /// form: the work across the interface then follows each side's own volume change
+  /// (docs/sph.md, "Across a material interface").
+  bool interface_volume_form = false;
 };
 
 /// Where the time step came from (reported in the progress output).
@@ -305,6 +315,9 @@ class Simulation {
   Kernel<dim> kernel_;
   NeighbourSearch<dim> search_;
   std::vector<double> max_mu_;  ///< per real particle, from the rates loop
+  /// m_a sum_b W_ab of the fluids at the new positions (fluid_summation_density) [kg/m^3]
+  std::vector<double> summation_density_;
+  void compute_summation_density();
   /// sum_b m_b (v_b - v_a) (x) grad_a W_ab / rho_a^2 per real particle (rates loop): the energy
   /// rate is sigma : this; kept to correct e with the end-of-step stress.
   std::vector<Tensor3> stress_power_;
