@@ -35,8 +35,9 @@ bonds: the same ring with total-Lagrangian steel (steel/sph/formulation, docs/sp
       fragment_count.csv byte-identical in the three runs, some particles failed, mass conserved.
 sod:  the Sod shock tube (cases/verify_sod.prm, walls at both ends) at dx = 2.5e-3 m on 2 ranks
       against the exact Riemann solution (compare/exact_riemann.py, L1 errors as in
-      tests/sph/check_sod.py): L1(density) < 0.02 (the limit check_sod applies at its finest
-      dx; the serial run gives 0.0177 here), and profile.csv identical to a 1-rank run's.
+      tests/sph/check_sod.py): L1(density) < 0.02 (the serial run gives 0.0166 here with the
+      case's summation density, 0.0177 with the continuity density; check_sod asks 0.006 at
+      0.3125 mm), and profile.csv identical to a 1-rank run's.
 """
 import sys
 import xml.etree.ElementTree as ET
@@ -159,7 +160,8 @@ def sod(exe, source, work):
     sys.path.insert(0, str(source / "compare"))
     sys.path.insert(0, str(source / "tests" / "sph"))
     import exact_riemann  # noqa: PLC0415
-    from check_sod import DENSITY_LIMIT, l1_errors, read_profile  # noqa: PLC0415
+    from check_sod import l1_errors, read_profile  # noqa: PLC0415
+    density_limit = 0.02  # at dx = 2.5 mm (docstring)
     case = source / "cases" / "verify_sod.prm"
     one, two = work / "sod_ranks1", work / "sod_ranks2"
     run(exe, case, one, "--dx", "2.5e-3", ranks=1)
@@ -167,8 +169,8 @@ def sod(exe, source, work):
     errors = l1_errors(read_profile(two / "profile.csv"), summary["end_time_s"], exact_riemann)
     print(f"2 ranks: L1 rho = {errors[0]:.4f}, L1 u = {errors[1]:.4f}, L1 p = {errors[2]:.4f}")
     failures = []
-    if not errors[0] < DENSITY_LIMIT:
-        failures.append(f"L1(density) = {errors[0]:.4f} on 2 ranks, limit {DENSITY_LIMIT}")
+    if not errors[0] < density_limit:
+        failures.append(f"L1(density) = {errors[0]:.4f} on 2 ranks, limit {density_limit}")
     if (one / "profile.csv").read_bytes() != (two / "profile.csv").read_bytes():
         failures.append("profile.csv differs between 1 and 2 ranks")
     return failures
