@@ -51,7 +51,11 @@ struct Centre {
 
 }  // namespace pair_detail
 
-template <int dim, bool solid>
+namespace pair_detail {
+
+/// rate_sums with the pair form across an interface fixed at compile time (Eq. 1 costs no
+/// division per pair).
+template <int dim, bool solid, bool volume_form>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
   RateSums<dim> s;
@@ -68,7 +72,6 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {};
-  const double volume_form = in.interface_volume_form;
   double divergence = 0, heating = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
@@ -87,9 +90,8 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       dv_grad += dv[d] * grad[d];
     }
     const double mb = mass[b], vb = volume[b];
-    // m_b, or m_b rho_a / rho_b across an interface in the volume form
-    const double form = material_of[b] == material ? 0.0 : volume_form;
-    const double weight = mb * (1.0 + form * (centre.rho / density[b] - 1.0));
+    double weight = mb;  // m_b rho_a / rho_b across an interface in the volume form
+    if constexpr (volume_form) weight *= material_of[b] == material ? 1.0 : centre.rho / density[b];
     for (int i = 0; i < dim; ++i)
       for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
     divergence += vb * dv_grad;
@@ -125,13 +127,13 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   return s;
 }
 
-template <int dim>
+/// force_sums with the pair form across an interface fixed at compile time.
+template <int dim, bool volume_form>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
   const int material = in.material[a];
   const int* material_of = in.material;
-  const double volume_form = in.interface_volume_form;
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *alpha = in.viscosity_linear,
@@ -159,10 +161,12 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
                                0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
     const double* stress_b = stress_over_rho2 + 9 * static_cast<std::size_t>(b);
     // the volume form across an interface: m_b (S_a rho_a / rho_b + S_b rho_b / rho_a)
-    const double form = material_of[b] == material ? 0.0 : volume_form;
-    const double ratio = centre.rho / density[b];
-    const double weight_a = 1.0 + form * (ratio - 1.0);
-    const double weight_b = 1.0 + form * (1.0 / ratio - 1.0);
+    double weight_a = 1.0, weight_b = 1.0;
+    if constexpr (volume_form) {
+      const double ratio = material_of[b] == material ? 1.0 : centre.rho / density[b];
+      weight_a = ratio;
+      weight_b = 1.0 / ratio;
+    }
     for (int i = 0; i < dim; ++i) {
       double pair = -pi_ab * grad[i];
       for (int j = 0; j < dim; ++j) pair += weight_b * stress_b[i + 3 * j] * grad[j];
@@ -178,6 +182,22 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
   }
   s.artificial_stress_neighbours = flagged;
   return s;
+}
+
+}  // namespace pair_detail
+
+template <int dim, bool solid>
+RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                        std::size_t end) {
+  return in.interface_volume_form ? pair_detail::rate_sums<dim, solid, true>(in, a, begin, end)
+                                  : pair_detail::rate_sums<dim, solid, false>(in, a, begin, end);
+}
+
+template <int dim>
+ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                          std::size_t end) {
+  return in.interface_volume_form ? pair_detail::force_sums<dim, true>(in, a, begin, end)
+                                  : pair_detail::force_sums<dim, false>(in, a, begin, end);
 }
 
 template <int dim>

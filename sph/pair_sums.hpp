@@ -46,8 +46,8 @@ struct PairInputs {
   /// Pairs of particles of two materials in the volume form, V_a V_b (sigma_a + sigma_b) grad W
   /// = m_a m_b (sigma_a + sigma_b) / (rho_a rho_b) grad W, instead of Eq. 1's m_a m_b (sigma_a /
   /// rho_a^2 + sigma_b / rho_b^2) grad W, with the energy equation of that form (docs/sph.md,
-  /// "Across a material interface") [1: on, 0: Eq. 1]
-  double interface_volume_form = 0.0;
+  /// "The gas")
+  bool interface_volume_form = false;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
   const double* distance2;         ///< |x_a - x_b|^2 per entry
   const double* gradient_factor;   ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]

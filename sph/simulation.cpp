@@ -454,7 +454,7 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
   in.kernel = settings_.kernel;
   in.particle_spacing = settings_.particle_spacing;
   in.artificial_stress_across_materials = settings_.artificial_stress_across_materials ? 1.0 : 0.0;
-  in.interface_volume_form = settings_.interface_volume_form ? 1.0 : 0.0;
+  in.interface_volume_form = settings_.interface_volume_form;
   in.neighbour = search_.neighbour_data();
   in.distance2 = search_.distance2_data();
   in.gradient_factor = pair_gradient_.data();

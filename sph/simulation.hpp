@@ -122,12 +122,12 @@ struct SimulationSettings {
   /// A fluid's density from the particles' arrangement, rho_a = m_a sum_b W_ab over every
   /// neighbour and itself (the number density of Hu & Adams 2006, which fills a kernel that
   /// reaches into another material), instead of the continuity equation of Eq. 1 (docs/sph.md,
-  /// "Contact discontinuities"). Strength materials keep the continuity equation.
+  /// "The gas"). Strength materials keep the continuity equation.
   bool fluid_summation_density = false;
   /// Pairs of particles of two materials in the volume form (sigma_a + sigma_b) / (rho_a rho_b)
   /// instead of Eq. 1's sigma_a / rho_a^2 + sigma_b / rho_b^2, with the energy equation of that
   /// form: the work across the interface then follows each side's own volume change
-  /// (docs/sph.md, "Across a material interface").
+  /// (docs/sph.md, "The gas").
   bool interface_volume_form = false;
 };
 

@@ -135,11 +135,11 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
   s.neighbour_skin = parameters.get_double_in("neighbour skin", 0.15, 0.0, 1.0);
   s.artificial_stress_across_materials =
       parameters.get_bool("artificial stress across materials", true);
-  // continuity (Eq. 1) | summation: docs/sph.md, "Contact discontinuities"
+  // continuity (Eq. 1) | summation: docs/sph.md, "The gas"
   const std::string fluid_density = parameters.get_string("fluid density", "continuity");
   s.fluid_summation_density =
       select_by_name("fluid density", fluid_density, {"continuity", "summation"}) == 1;
-  // Eq. 1 (the study's) | volume: docs/sph.md, "Across a material interface"
+  // Eq. 1 (the study's) | volume: docs/sph.md, "The gas"
   const std::string pair_form = parameters.get_string("interface pair form", "Eq. 1");
   s.interface_volume_form =
       select_by_name("interface pair form", pair_form, {"Eq. 1", "volume"}) == 1;

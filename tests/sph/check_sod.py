@@ -18,7 +18,7 @@ x = +-0.5 are left out. rho_L = 1, so L1(rho) is also L1(rho) / rho_L. Passes wh
   0.21 < x < 0.33, inside the star region -0.014 < x < 0.350) is within 1 % of the exact
   p* = 0.30313 (exact_riemann.star_state).
 
-Measured 2026-12-17 (docs/sph.md, "Contact discontinuities"): with the case's summation density
+Measured 2026-12-17 (docs/sph.md, "The gas"): with the case's summation density
 L1(rho) = 0.0166, 0.0093, 0.0058, 0.0042 and p* = 0.3035 on both sides at 0.3125 mm; with the
 continuity density of Eq. 1 (`--set "fluid density=continuity"`) L1(rho) stalls at 0.0177,
 0.0120, 0.0104, 0.0103 and the contact holds a pressure jump, 0.2854 left against 0.3205 right.
