@@ -55,7 +55,7 @@ namespace pair_detail {
 
 /// rate_sums with the pair form across an interface fixed at compile time (Eq. 1 costs no
 /// division per pair).
-template <int dim, bool solid, bool volume_form>
+template <int dim, bool solid, bool volume_form, bool contact>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
   RateSums<dim> s;
@@ -72,11 +72,11 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {};
-  double divergence = 0, heating = 0;
+  double divergence = 0, heating = 0, other_work = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
-#pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], \
-                               moment[:dim * dim], divergence, heating, flagged, other_material) \
+#pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
+                               divergence, heating, other_work, flagged, other_material)      \
     reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
@@ -92,6 +92,11 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     const double mb = mass[b], vb = volume[b];
     double weight = mb;  // m_b rho_a / rho_b across an interface in the volume form
     if constexpr (volume_form) weight *= material_of[b] == material ? 1.0 : centre.rho / density[b];
+    if constexpr (contact) {  // the other materials' pairs do work through the pressure only
+      const double other = material_of[b] == material ? 0.0 : weight;
+      other_work += other * dv_grad;
+      weight -= other;
+    }
     for (int i = 0; i < dim; ++i)
       for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
     divergence += vb * dv_grad;
@@ -121,6 +126,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     }
   s.divergence = divergence;
   s.viscous_heating = heating;
+  s.other_work = other_work;
   s.max_mu = max_mu;
   s.artificial_stress_neighbours = flagged;
   s.other_material_neighbours = other_material;
@@ -128,12 +134,13 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
 }
 
 /// force_sums with the pair form across an interface fixed at compile time.
-template <int dim, bool volume_form>
+template <int dim, bool volume_form, bool contact>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
   const int material = in.material[a];
   const int* material_of = in.material;
+  const double* contact_pressure = in.contact_pressure_over_rho2;
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *alpha = in.viscosity_linear,
@@ -141,9 +148,10 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
                *gradient_factor = in.gradient_factor, *stress_over_rho2 = in.stress_over_rho2;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
-  double mass_gradient[dim] = {}, acceleration[dim] = {};
+  double mass_gradient[dim] = {}, acceleration[dim] = {}, other_gradient[dim] = {};
   double flagged = 0;
-#pragma omp simd reduction(+ : mass_gradient[:dim], acceleration[:dim], flagged)
+#pragma omp simd reduction(+ : mass_gradient[:dim], acceleration[:dim], other_gradient[:dim], \
+                               flagged)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     double x_ab[dim], grad[dim];
@@ -167,11 +175,15 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
       weight_a = ratio;
       weight_b = 1.0 / ratio;
     }
+    // 1 within the material; 0 across an interface that exchanges only pressure
+    const double same = contact && material_of[b] != material ? 0.0 : 1.0;
+    const double contact_b = contact ? (1.0 - same) * contact_pressure[b] : 0.0;
     for (int i = 0; i < dim; ++i) {
-      double pair = -pi_ab * grad[i];
-      for (int j = 0; j < dim; ++j) pair += weight_b * stress_b[i + 3 * j] * grad[j];
+      double pair = -(pi_ab + weight_b * contact_b) * grad[i];
+      for (int j = 0; j < dim; ++j) pair += same * weight_b * stress_b[i + 3 * j] * grad[j];
       acceleration[i] += pair;
-      mass_gradient[i] += weight_a * grad[i];
+      mass_gradient[i] += same * weight_a * grad[i];
+      if constexpr (contact) other_gradient[i] += (1.0 - same) * weight_a * grad[i];
     }
     flagged += flag[b];
   }
@@ -179,6 +191,7 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
   for (int d = 0; d < dim; ++d) {
     s.mass_gradient[d] = mass_gradient[d];
     s.acceleration[d] = acceleration[d];
+    s.other_mass_gradient[d] = other_gradient[d];
   }
   s.artificial_stress_neighbours = flagged;
   return s;
@@ -189,15 +202,25 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
 template <int dim, bool solid>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
-  return in.interface_volume_form ? pair_detail::rate_sums<dim, solid, true>(in, a, begin, end)
-                                  : pair_detail::rate_sums<dim, solid, false>(in, a, begin, end);
+  using pair_detail::rate_sums;
+  if (in.interface_pressure_contact) {
+    return in.interface_volume_form ? rate_sums<dim, solid, true, true>(in, a, begin, end)
+                                    : rate_sums<dim, solid, false, true>(in, a, begin, end);
+  }
+  return in.interface_volume_form ? rate_sums<dim, solid, true, false>(in, a, begin, end)
+                                  : rate_sums<dim, solid, false, false>(in, a, begin, end);
 }
 
 template <int dim>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
-  return in.interface_volume_form ? pair_detail::force_sums<dim, true>(in, a, begin, end)
-                                  : pair_detail::force_sums<dim, false>(in, a, begin, end);
+  using pair_detail::force_sums;
+  if (in.interface_pressure_contact) {
+    return in.interface_volume_form ? force_sums<dim, true, true>(in, a, begin, end)
+                                    : force_sums<dim, false, true>(in, a, begin, end);
+  }
+  return in.interface_volume_form ? force_sums<dim, true, false>(in, a, begin, end)
+                                  : force_sums<dim, false, false>(in, a, begin, end);
 }
 
 template <int dim>

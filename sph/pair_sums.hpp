@@ -48,6 +48,10 @@ struct PairInputs {
   /// rho_a^2 + sigma_b / rho_b^2) grad W, with the energy equation of that form (docs/sph.md,
   /// "The gas")
   bool interface_volume_form = false;
+  /// Pairs of two materials exchange only pressure: each side's stress there is -max(p, 0) I
+  /// (docs/sph.md, "The gas"); contact_pressure_over_rho2 holds max(p, 0) / rho^2
+  bool interface_pressure_contact = false;
+  const double* contact_pressure_over_rho2 = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
   const double* distance2;         ///< |x_a - x_b|^2 per entry
   const double* gradient_factor;   ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
@@ -62,6 +66,9 @@ struct RateSums {
   double divergence = 0;               ///< sum V_b (v_b - v_a) . grad W, all neighbours
   double viscous_heating = 0;          ///< 1/2 sum m_b Pi_ab (v_a - v_b) . grad W
   double max_mu = 0;                   ///< max |mu_ab| (time step)
+  /// sum m_b (v_b - v_a) . grad W over the other materials' neighbours when they exchange only
+  /// pressure (then `weighted` holds the own material's)
+  double other_work = 0;
   int artificial_stress_neighbours = 0;
   int other_material_neighbours = 0;  ///< neighbours of another material (solids only)
 };
@@ -71,6 +78,9 @@ template <int dim>
 struct ForceSums {
   double mass_gradient[dim] = {};  ///< sum m_b grad_a W_ab
   double acceleration[dim] = {};   ///< sum m_b (S_b - Pi_ab I) grad_a W_ab
+  /// the other materials' share of mass_gradient when they exchange only pressure (then
+  /// mass_gradient holds the own material's)
+  double other_mass_gradient[dim] = {};
   int artificial_stress_neighbours = 0;
 };
 

@@ -455,6 +455,8 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
   in.particle_spacing = settings_.particle_spacing;
   in.artificial_stress_across_materials = settings_.artificial_stress_across_materials ? 1.0 : 0.0;
   in.interface_volume_form = settings_.interface_volume_form;
+  in.interface_pressure_contact = settings_.interface_pressure_contact;
+  in.contact_pressure_over_rho2 = contact_pressure_over_rho2_.data();
   in.neighbour = search_.neighbour_data();
   in.distance2 = search_.distance2_data();
   in.gradient_factor = pair_gradient_.data();
@@ -474,6 +476,7 @@ void Simulation<dim>::compute_rates() {
   stress_power_.resize(n);
   const PairInputs<dim> others = bonds_.others(in);
   torn_.assign(n, 0);
+  if (settings_.interface_pressure_contact) other_power_.assign(n, 0.0);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a]) continue;
@@ -533,9 +536,17 @@ void Simulation<dim>::compute_rates() {
     p_.density_rate[a] = -rho * gradient.trace();
     stress_power_[a].setZero();
     stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
-    p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating;
+    p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating +
+                        interface_power(a, s.other_work / (rho * rho));
     max_mu_[a] = s.max_mu;
   }
+}
+
+template <int dim>
+double Simulation<dim>::interface_power(std::size_t a, double other_power) {
+  if (!settings_.interface_pressure_contact) return 0.0;
+  other_power_[a] = other_power;
+  return -std::max(-p_.stress[a].trace() / 3.0, 0.0) * other_power;  // -max(p, 0) I : ...
 }
 
 template <int dim>
@@ -568,8 +579,9 @@ void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<d
   pair_power.template topLeftCorner<dim, dim>() =
       Eigen::Map<const Block>(&s.weighted[0][0]) / (rho * rho);
   stress_power_[a] = power;
-  p_.energy_rate[a] =
-      contract(p_.stress[a], power) + s.viscous_heating + contract(contact_stress(a), pair_power);
+  p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating +
+                      contract(contact_stress(a), pair_power) +
+                      interface_power(a, s.other_work / (rho * rho));
   max_mu_[a] = s.max_mu;
 }
 
@@ -622,6 +634,11 @@ void Simulation<dim>::update_materials(double dt) {
       const double ratio = p_.bonded[a] ? 1.0 : old_density / p_.density[a];
       p_.specific_energy[a] +=
           0.5 * dt * contract(ratio * ratio * p_.stress[a] - old_stress, stress_power_[a]);
+      if (settings_.interface_pressure_contact) {  // the same for the interface's pressure
+        const double p_old = std::max(-old_stress.trace() / 3.0, 0.0);
+        const double p_new = std::max(-p_.stress[a].trace() / 3.0, 0.0);
+        p_.specific_energy[a] -= 0.5 * dt * (ratio * ratio * p_new - p_old) * other_power_[a];
+      }
       if (p_.bonded[a]) {
         p_.bonded[a] = !p_.history[a].failed;  // a failed particle loses its bonds
         set_bond_stress(a);
@@ -694,6 +711,14 @@ void Simulation<dim>::compute_forces() {
     // the stress, not the pressure.
     pressure_over_rho2_[b] = -p_.stress[b](0, 0) * inverse_rho2;
   }
+  if (settings_.interface_pressure_contact) {
+    contact_pressure_over_rho2_.resize(p_.size());
+#pragma omp parallel for
+    for (std::size_t b = 0; b < p_.size(); ++b) {
+      contact_pressure_over_rho2_[b] =
+          std::max(-p_.stress[b].trace() / 3.0, 0.0) / (p_.density[b] * p_.density[b]);
+    }
+  }
   flag_artificial_stress();
   refresh_viscosity_coefficients();
   const PairInputs<dim> in = pair_inputs();
@@ -729,7 +754,11 @@ Vec<dim> Simulation<dim>::pair_acceleration(const PairInputs<dim>& in, std::size
     acc += Eigen::Map<const Vec<dim>>(
         artificial_stress_acceleration<dim>(in, a, begin, end).acceleration);
   }
-  return acc + apply<dim>(stress_over_rho2_[a], mass_gradient);
+  acc += apply<dim>(stress_over_rho2_[a], mass_gradient);
+  if (settings_.interface_pressure_contact) {  // -max(p_a, 0) I / rho_a^2 across an interface
+    acc -= contact_pressure_over_rho2_[a] * Eigen::Map<const Vec<dim>>(s.other_mass_gradient);
+  }
+  return acc;
 }
 
 template <int dim>

@@ -129,6 +129,9 @@ struct SimulationSettings {
   /// form: the work across the interface then follows each side's own volume change
   /// (docs/sph.md, "The gas").
   bool interface_volume_form = false;
+  /// Pairs of two materials exchange only pressure, -max(p, 0) I on each side, not the
+  /// strength material's full stress (docs/sph.md, "The gas").
+  bool interface_pressure_contact = false;
 };
 
 /// Where the time step came from (reported in the progress output).
@@ -317,7 +320,15 @@ class Simulation {
   std::vector<double> max_mu_;  ///< per real particle, from the rates loop
   /// m_a sum_b W_ab of the fluids at the new positions (fluid_summation_density) [kg/m^3]
   std::vector<double> summation_density_;
+  /// max(p, 0) / rho^2 per particle (ghosts included) for interface_pressure_contact
+  std::vector<double> contact_pressure_over_rho2_;
+  /// the other materials' pair power sum m_b (v_b - v_a) . grad W / rho^2 of the rates
+  /// (interface_pressure_contact), for the trapezoidal correction
+  std::vector<double> other_power_;
   void compute_summation_density();
+  /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
+  /// keeps for the trapezoidal correction; 0 otherwise
+  double interface_power(std::size_t a, double other_power);
   /// sum_b m_b (v_b - v_a) (x) grad_a W_ab / rho_a^2 per real particle (rates loop): the energy
   /// rate is sigma : this; kept to correct e with the end-of-step stress.
   std::vector<Tensor3> stress_power_;

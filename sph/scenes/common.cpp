@@ -143,6 +143,10 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
   const std::string pair_form = parameters.get_string("interface pair form", "Eq. 1");
   s.interface_volume_form =
       select_by_name("interface pair form", pair_form, {"Eq. 1", "volume"}) == 1;
+  // full stress (Eq. 1) | pressure: docs/sph.md, "The gas"
+  const std::string traction = parameters.get_string("interface traction", "full stress");
+  s.interface_pressure_contact =
+      select_by_name("interface traction", traction, {"full stress", "pressure"}) == 1;
   return s;
 }
 

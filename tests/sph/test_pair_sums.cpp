@@ -173,6 +173,82 @@ TEST(PairSums, SymmetricForcesConserveMomentum) {
   EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
 }
 
+/// The acceleration the simulation assembles from the sums of a fluid cloud (stress -p I):
+/// sum m_b (S_b - Pi I) grad W + S_a sum m_b grad W - max(p_a, 0) / rho_a^2 times the other
+/// materials' share when they exchange only pressure.
+Eigen::Vector3d fluid_acceleration(const Cloud& c, const PairInputs<3>& in, std::size_t a) {
+  const ForceSums<3> s = force_sums<3>(in, a, c.begin[a], c.end[a]);
+  return Eigen::Vector3d::Map(s.acceleration) -
+         c.pressure_over_rho2[a] * Eigen::Vector3d::Map(s.mass_gradient) -
+         std::max(c.pressure_over_rho2[a], 0.0) * Eigen::Vector3d::Map(s.other_mass_gradient);
+}
+
+/// Two materials: the particles with x > x_interface get material 1 and `ratio` times the
+/// density and mass (the products next to the steel are 4.5 times lighter).
+void split_materials(Cloud& c, double x_interface, double ratio) {
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    if (c.x(a)[0] <= x_interface) continue;
+    c.material[a] = 1;
+    c.mass[a] *= ratio;
+    c.density[a] *= ratio;
+    c.pressure_over_rho2[a] /= ratio * ratio;
+    for (int i = 0; i < 9; i += 4) c.stress_over_rho2[9 * a + i] /= ratio * ratio;
+  }
+}
+
+TEST(PairSums, InterfaceFormsConserveMomentum) {
+  Eigen::Matrix3d G;
+  G << -3e4, 1e3, 0, 2e3, -1e4, 5e3, 0, -1e3, -2e4;
+  Cloud c = lattice(6, G, 5);
+  split_materials(c, 2.5e-3, 1.0 / 4.5);
+  std::vector<double> contact(c.size());
+  for (std::size_t a = 0; a < c.size(); ++a) contact[a] = std::max(c.pressure_over_rho2[a], 0.0);
+  for (const bool volume : {false, true})
+    for (const bool pressure_only : {false, true}) {
+      PairInputs<3> in = c.inputs();
+      in.interface_volume_form = volume;
+      in.interface_pressure_contact = pressure_only;
+      in.contact_pressure_over_rho2 = contact.data();
+      // each pair's force is antisymmetric in a, b in every form: sum_a m_a dv_a/dt = 0
+      Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
+      double scale = 0;
+      for (std::size_t a = 0; a < c.size(); ++a) {
+        const Eigen::Vector3d acc = fluid_acceleration(c, in, a);
+        momentum_rate += c.mass[a] * acc;
+        scale += c.mass[a] * acc.norm();
+      }
+      ASSERT_GT(scale, 0);
+      EXPECT_LT(momentum_rate.norm(), 1e-12 * scale)
+          << "volume " << volume << ", pressure " << pressure_only;
+    }
+}
+
+TEST(PairSums, VolumeFormExertsNoForceOfAUniformPressureAcrossADensityRatio) {
+  // A regular lattice (no jitter) at rest under one pressure p, half of it 4.5 times lighter:
+  // at an interior particle sum_b V_b grad W = 0 by the lattice's symmetry, so the volume form's
+  // force -(2 p / rho_a) sum_b V_b grad W vanishes; Eq. 1's -p sum_b m_b (1/rho_a^2 +
+  // 1/rho_b^2) grad W does not at the interface (m_b / rho_b^2 jumps there).
+  Cloud c;
+  const double dx = 1e-3, rho = 7800, p = 1e9;
+  const int n = 8;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        c.add(dx * Eigen::Vector3d(i, j, k), Eigen::Vector3d::Zero(), rho * dx * dx * dx, rho,
+              1.2 * dx, p);
+  c.find_neighbours();
+  c.artificial_stress.assign(9 * c.size(), 0.0);
+  split_materials(c, 3.5 * dx, 1.0 / 4.5);
+  const std::size_t a = (3 * n + 3) * n + 3;  // x = 3 dx, next to the interface at 3.5 dx
+  PairInputs<3> in = c.inputs();
+  const double eq1 = fluid_acceleration(c, in, a).norm();
+  in.interface_volume_form = true;
+  const double volume = fluid_acceleration(c, in, a).norm();
+  const double scale = p / (rho * dx);  // the acceleration of a pressure p over one spacing
+  EXPECT_GT(eq1, 0.1 * scale);          // measured: Eq. 1's spurious force at the interface
+  EXPECT_LT(volume, 1e-10 * scale);
+}
+
 TEST(PairSums, ArtificialStressTermsMatchGrayMonaghanSwift) {
   Eigen::Matrix3d G;
   G << 2e4, 1e3, 0, 2e3, -1e4, 5e3, 0, -1e3, 1e4;
