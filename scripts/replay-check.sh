@@ -15,7 +15,12 @@
 # per ring at 1.5 mm to 30 us on 2 cores.
 # Environment: RINGFRAG_SKIP_BUILD=1 uses build/bin as it is (no cmake --build, e.g. in a worktree
 # whose build/ is not its own); RINGFRAG_THREADS (SPH threads, default 2) and RINGFRAG_RANKS (FE
-# MPI ranks, default 2); RINGFRAG_SKIP_TABLE=1 leaves out the bore-and-end-table FE variant.
+# MPI ranks, default 2); RINGFRAG_SKIP_TABLE=1 leaves out the bore-and-end-table FE variant;
+# RINGFRAG_FE_INTEGRATION, the FE replays' element (`fem/integration`, default "full", 8 points):
+# "one point" for FE sizes below 1 mm with damage off. There the 8-point element localises the
+# upper bore corner's shear at one Gauss point (adiabatic softening) and inverts (the 2:1 ring at
+# 0.75 mm); the uniform-strain element cannot localise below an element and does not
+# (docs/fem_replay_check.md, "The 2:1 ring at 0.75 mm"). With damage on it is not yet checked.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 size="${1:-1.5e-3}"
@@ -31,6 +36,7 @@ ranks="${RINGFRAG_RANKS:-2}"
 out=out/replay_check/h${size}_t${end}_${damage}
 options=(--end-time "$end")
 [ "$damage" = case ] || options+=(--set "steel/damage=$damage")
+integration="${RINGFRAG_FE_INTEGRATION:-full}"
 for ring in $rings; do
   dir=$out/$ring
   mkdir -p "$dir"
@@ -44,13 +50,14 @@ for ring in $rings; do
   table=("${options[@]}" --set bore/loading=table --set "bore/table file=$recorded/bore_pressure.csv"
     --set "bore/end loading=table" --set "bore/end table lower=$recorded/end_pressure_lower.csv"
     --set "bore/end table upper=$recorded/end_pressure_upper.csv")
-  echo "== ring $ring: the ring alone on the recorded ring load: SPH, FE (h = $fe_sizes)"
+  echo "== ring $ring: the ring alone on the recorded ring load: SPH, FE (h = $fe_sizes, $integration)"
   build/bin/ringfrag-sph "cases/ring_${ring}_pressure.prm" --dx "$size" --threads "$threads" --no-plot \
     "${load[@]}" -o "$dir/sph" | tail -1
   runs=("$dir/charge" "$dir/sph") labels=(--label "SPH, charge" --label "SPH, replay")
   for h in $fe_sizes; do
     mpirun --oversubscribe -np "$ranks" build/bin/ringfrag-fem "cases/ring_${ring}_pressure.prm" \
-      --h "$h" "${load[@]}" -o "$dir/fem_h$h" | tail -2 | head -1
+      --h "$h" "${load[@]}" --set "fem/integration=$integration" -o "$dir/fem_h$h" |
+      tail -2 | head -1
     runs+=("$dir/fem_h$h") labels+=(--label "FE h=$h, replay")
   done
   if [ "${RINGFRAG_SKIP_TABLE:-0}" != 1 ]; then
