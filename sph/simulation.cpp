@@ -30,6 +30,10 @@ Vec<dim> apply(const Tensor3& t, const Vec<dim>& v) {
   return t.template topLeftCorner<dim, dim>() * v;
 }
 
+/// The pressure a contact transmits, max(p, 0) with p = -tr(sigma) / 3: a contact can push but
+/// not pull (the bonded particles' other pairs, the interface's pressure traction).
+double contact_pressure(const Tensor3& stress) { return std::max(-stress.trace() / 3.0, 0.0); }
+
 /// R_a of Gray, Monaghan & Swift 2001: -eps sigma'_i / rho^2 for the tensile principal stresses.
 Tensor3 artificial_stress_of(const Tensor3& stress, double density, double epsilon) {
   Eigen::SelfAdjointEigenSolver<Tensor3> eigen(stress);
@@ -546,14 +550,13 @@ template <int dim>
 double Simulation<dim>::interface_power(std::size_t a, double other_power) {
   if (!settings_.interface_pressure_contact) return 0.0;
   other_power_[a] = other_power;
-  return -std::max(-p_.stress[a].trace() / 3.0, 0.0) * other_power;  // -max(p, 0) I : ...
+  return -contact_pressure(p_.stress[a]) * other_power;  // -max(p, 0) I : ...
 }
 
 template <int dim>
 Tensor3 Simulation<dim>::contact_stress(std::size_t b) const {
   if (!p_.bonded[b]) return p_.stress[b];
-  const double pressure = -p_.stress[b].trace() / 3.0;
-  return -std::max(pressure, 0.0) * Tensor3::Identity();
+  return -contact_pressure(p_.stress[b]) * Tensor3::Identity();
 }
 
 template <int dim>
@@ -635,9 +638,9 @@ void Simulation<dim>::update_materials(double dt) {
       p_.specific_energy[a] +=
           0.5 * dt * contract(ratio * ratio * p_.stress[a] - old_stress, stress_power_[a]);
       if (settings_.interface_pressure_contact) {  // the same for the interface's pressure
-        const double p_old = std::max(-old_stress.trace() / 3.0, 0.0);
-        const double p_new = std::max(-p_.stress[a].trace() / 3.0, 0.0);
-        p_.specific_energy[a] -= 0.5 * dt * (ratio * ratio * p_new - p_old) * other_power_[a];
+        const double change =
+            ratio * ratio * contact_pressure(p_.stress[a]) - contact_pressure(old_stress);
+        p_.specific_energy[a] -= 0.5 * dt * change * other_power_[a];
       }
       if (p_.bonded[a]) {
         p_.bonded[a] = !p_.history[a].failed;  // a failed particle loses its bonds
@@ -703,6 +706,8 @@ void Simulation<dim>::compute_forces() {
   // sigma_b / rho_b^2 once per particle (ghosts included) instead of once per pair.
   stress_over_rho2_.resize(p_.size());
   pressure_over_rho2_.resize(p_.size());
+  const bool pressure_contact = settings_.interface_pressure_contact;
+  if (pressure_contact) contact_pressure_over_rho2_.resize(p_.size());
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) {
     const double inverse_rho2 = 1.0 / (p_.density[b] * p_.density[b]);
@@ -710,13 +715,8 @@ void Simulation<dim>::compute_forces() {
     // -sigma_xx is p for a fluid (sigma = -p I), the only use; the ghosts of other ranks carry
     // the stress, not the pressure.
     pressure_over_rho2_[b] = -p_.stress[b](0, 0) * inverse_rho2;
-  }
-  if (settings_.interface_pressure_contact) {
-    contact_pressure_over_rho2_.resize(p_.size());
-#pragma omp parallel for
-    for (std::size_t b = 0; b < p_.size(); ++b) {
-      contact_pressure_over_rho2_[b] =
-          std::max(-p_.stress[b].trace() / 3.0, 0.0) / (p_.density[b] * p_.density[b]);
+    if (pressure_contact) {
+      contact_pressure_over_rho2_[b] = contact_pressure(p_.stress[b]) * inverse_rho2;
     }
   }
   flag_artificial_stress();
