@@ -32,12 +32,13 @@ void stress_updates(benchmark::State& bench, const std::string& hardening,
   step.dt = dt;
   step.density = 7790;
   step.specific_internal_energy = 2e4;
-  MaterialState state = material->initial_state(17);
+  MaterialState state = material->initial_state(17, Vector3::Zero());
   long updates = 0;
   for (auto _ : bench) {
     StressUpdate u = material->update(step, state);
     benchmark::DoNotOptimize(u);
-    if (state.failed || state.plastic_strain > 0.5) state = material->initial_state(17);
+    if (state.failed || state.plastic_strain > 0.5)
+      state = material->initial_state(17, Vector3::Zero());
     ++updates;
   }
   bench.counters["updates_per_s"] =

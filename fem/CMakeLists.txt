@@ -5,7 +5,7 @@ set_property(DIRECTORY PROPERTY COMPILE_OPTIONS -Wall -Wextra)
 
 # The hexahedron kinematics, meshes and the element failure rule are plain Eigen (unit-tested
 # without deal.II).
-add_library(ringfrag_hexahedron STATIC hexahedron.cpp mesh.cpp erosion.cpp)
+add_library(ringfrag_hexahedron STATIC hexahedron.cpp mesh.cpp erosion.cpp fragments.cpp)
 target_link_libraries(ringfrag_hexahedron PUBLIC ringfrag_materials ringfrag_run_support)
 
 # The scenes register themselves from fem/scenes/*.cpp: `ringfrag_fem` links the archive whole

@@ -186,7 +186,7 @@ ExplicitModel::Element ExplicitModel::create_element(
     for (int v = 0; v < kNodes; ++v)
       e.node_mass[v] += shape_value(q, v) * rho0 * g.volume_weight[q];
     e.point_mass[q] = points_ == 1 ? (q == 0 ? e.mass : 0.0) : rho0 * g.volume_weight[q];
-    e.state[q] = material_.initial_state(8ull * cell->index() + q);
+    e.state[q] = material_.initial_state(8ull * cell->index() + q, point_location(x, q));
     e.energy[q] = material_.initial_specific_internal_energy();
     e.stress[q].setZero();
   }
@@ -194,6 +194,8 @@ ExplicitModel::Element ExplicitModel::create_element(
     for (int d = 0; d < 3; ++d) mass_.local_element(e.dofs[3 * v + d]) += e.node_mass[v];
   }
   for (const unsigned f : cell->face_indices()) {
+    // Coarse cells (no refinement, fem/mesh.hpp): a neighbour's index is its global number.
+    e.neighbours[f] = cell->at_boundary(f) ? -1 : cell->neighbor(f)->index();
     if (!cell->face(f)->at_boundary()) continue;
     if (cell->face(f)->boundary_id() == kBore) e.bore_faces.push_back(f);
     if (cell->face(f)->boundary_id() == kOuter) e.outer_faces.push_back(f);
@@ -677,6 +679,23 @@ PointSample ExplicitModel::sample(const Element& e, const NodeVectors& x, int q)
   s.temperature = e.state[q].temperature;
   s.damage = e.state[q].damage;
   return s;
+}
+
+std::vector<ElementPiece> ExplicitModel::element_pieces() const {
+  update_whole_step_velocity();
+  std::vector<ElementPiece> out;
+  out.reserve(elements_.size());
+  for (const Element& e : elements_) {
+    ElementPiece p;
+    p.cell = e.cell_index;
+    p.neighbours = e.neighbours;
+    p.mass = e.mass;
+    p.eroded = e.eroded;
+    p.centre = centroid(positions(e, 0.0));
+    p.velocity = centroid(gather(whole_step_velocity_, e));
+    out.push_back(p);
+  }
+  return out;
 }
 
 std::vector<PointSample> ExplicitModel::point_samples() const {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "fem/fragments.hpp"
 #include "fem/hexahedron.hpp"
 #include "fem/mesh.hpp"
 #include "run_support/ring_history.hpp"
@@ -125,6 +126,8 @@ class ExplicitModel {
 
   RingMeasures measure() const;
   const StepProfile& profile() const { return profile_; }
+  /// This rank's elements as the fragment search takes them (fem/fragments.hpp).
+  std::vector<ElementPiece> element_pieces() const;
   /// Quadrature-point samples of this rank's non-eroded elements.
   std::vector<PointSample> point_samples() const;
   /// A quadrature point by its element's coarse cell number and its index.
@@ -241,6 +244,7 @@ class ExplicitModel {
     std::array<Vector3, 6> initial_face_centre;
     std::array<double, 6> initial_face_area;  ///< [m^2]
     double sound_speed = 0;                   ///< largest of the points' in the last update [m/s]
+    std::array<std::int64_t, 6> neighbours;   ///< face neighbours' coarse cell numbers, -1: none
     bool eroded = false;
   };
   std::vector<Element> elements_;

@@ -191,6 +191,84 @@ class PointsOutput : public Output {
   MPI_Comm comm_;
 };
 
+/// Every rank's element pieces on rank 0 (empty elsewhere), flattened to 15 doubles each (cell
+/// numbers are far below 2^53: exact).
+std::vector<ElementPiece> gather_pieces(const ExplicitModel& model, MPI_Comm comm) {
+  constexpr int kWidth = 15;
+  std::vector<double> flat;
+  for (const ElementPiece& p : model.element_pieces()) {
+    flat.push_back(static_cast<double>(p.cell));
+    for (std::int64_t n : p.neighbours) flat.push_back(static_cast<double>(n));
+    flat.insert(flat.end(), {p.mass, p.centre[0], p.centre[1], p.centre[2], p.velocity[0],
+                             p.velocity[1], p.velocity[2], p.eroded ? 1.0 : 0.0});
+  }
+  std::vector<ElementPiece> all;
+  for (const std::vector<double>& part : dealii::Utilities::MPI::gather(comm, flat, 0)) {
+    for (std::size_t i = 0; i + kWidth <= part.size(); i += kWidth) {
+      const double* v = &part[i];
+      ElementPiece p;
+      p.cell = static_cast<std::int64_t>(v[0]);
+      for (int f = 0; f < 6; ++f) p.neighbours[f] = static_cast<std::int64_t>(v[1 + f]);
+      p.mass = v[7];
+      p.centre = Vector3(v[8], v[9], v[10]);
+      p.velocity = Vector3(v[11], v[12], v[13]);
+      p.eroded = v[14] != 0;
+      all.push_back(p);
+    }
+  }
+  return all;
+}
+
+/// fragment_count.csv at every snapshot and fragments.csv at the end (fem/fragments.hpp), in
+/// the SPH's columns (n_particles: the fragment's elements), written by rank 0.
+class FragmentOutput : public Output {
+ public:
+  FragmentOutput(fs::path directory, MPI_Comm comm)
+      : directory_(std::move(directory)),
+        comm_(comm),
+        root_(dealii::Utilities::MPI::this_mpi_process(comm) == 0) {}
+
+  void start(const ExplicitModel&) override {
+    count_ << "time_s,n_fragments,largest_fragment_kg,dust_mass_kg\n";
+  }
+  void at_snapshot(const ExplicitModel& model, const NoSnapshotData&) override {
+    last_ = find_element_fragments(gather_pieces(model, comm_));
+    count_.precision(9);
+    count_ << model.time() << ',' << last_.fragments.size() << ',' << largest() << ','
+           << last_.dust_mass << '\n';
+  }
+  void finish(const ExplicitModel& model, const NoSnapshotData&, RunStatus,
+              JsonObject& summary) override {
+    last_ = find_element_fragments(gather_pieces(model, comm_));
+    summary.integer("n_fragments", static_cast<std::int64_t>(last_.fragments.size()));
+    summary.number("largest_fragment_kg", largest());
+    summary.number("dust_mass_kg", last_.dust_mass);
+    if (!root_) return;
+    AtomicFile count(directory_ / "fragment_count.csv");
+    count.stream() << count_.str();
+    count.commit();
+    AtomicFile f(directory_ / "fragments.csv");
+    f.stream().precision(9);
+    f.stream() << "fragment_id,mass_kg,n_particles,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
+    for (std::size_t i = 0; i < last_.fragments.size(); ++i) {
+      const ElementFragment& g = last_.fragments[i];
+      f.stream() << i << ',' << g.mass << ',' << g.elements << ',' << g.centre[0] << ','
+                 << g.centre[1] << ',' << g.centre[2] << ',' << g.velocity[0] << ','
+                 << g.velocity[1] << ',' << g.velocity[2] << '\n';
+    }
+    f.commit();
+  }
+  void transfer(Archive& a) override { transfer_text(a, count_); }
+
+ private:
+  double largest() const { return last_.fragments.empty() ? 0.0 : last_.fragments[0].mass; }
+  fs::path directory_;
+  MPI_Comm comm_;
+  bool root_;
+  std::ostringstream count_;  ///< fragment_count.csv so far
+  ElementFragmentList last_;
+};
+
 /// tracers.csv (run_support/tracers.hpp): the quadrature points nearest to the ring's tracer
 /// targets at the start, written by rank 0 at the end.
 class TracerOutput : public Output {
@@ -238,6 +316,7 @@ OutputList fem_outputs(const fs::path& directory, bool write_points, MPI_Comm co
   OutputList list;
   list.push_back(std::make_unique<HistoryOutput>(directory, root));
   list.push_back(std::make_unique<MeshOutput>(directory / "mesh", root, comm));
+  list.push_back(std::make_unique<FragmentOutput>(directory, comm));
   if (write_points) list.push_back(std::make_unique<PointsOutput>(directory / "points.csv", comm));
   if (tracer_ring) {
     list.push_back(std::make_unique<TracerOutput>(directory / "tracers.csv", root, *tracer_ring));

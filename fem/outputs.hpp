@@ -8,6 +8,10 @@
 //                 final_mean_radial_velocity_mps
 //   mesh/         mesh_NNNN.pvtu (+ .vtu per rank) at every snapshot time and mesh.pvd for
 //                 ParaView, eroded elements left out; after a numerical failure the last state
+//   fragment_count.csv  at every snapshot: time_s, n_fragments, largest_fragment_kg, dust_mass_kg
+//   fragments.csv at the end: the fragments (fem/fragments.hpp), heaviest first, in the SPH's
+//                 columns (n_particles: elements); summary: n_fragments, largest_fragment_kg,
+//                 dust_mass_kg
 //   points.csv    with `fem/write points = true`: every quadrature point at the end (position,
 //                 hoop/radial/axial stress, plastic strain, damage)
 //

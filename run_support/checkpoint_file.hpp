@@ -29,8 +29,9 @@ class Parameters;
 /// 2: SPH profile with particle-steps; 3: the drivers store their outputs one by one;
 /// 4: MaterialState holds the damage model's variables (damage_variables, two doubles) where it
 /// held the DRf onset work (one double). 8: SPH particles carry the total-Lagrangian bond
-/// fields (reference volume and h, bond reach, bonded flag, F, P K^-T).
-constexpr std::uint32_t kCheckpointFormat = 8;
+/// fields (reference volume and h, bond reach, bonded flag, F, P K^-T). 9: MaterialState holds
+/// the imperfection field's strength_factor.
+constexpr std::uint32_t kCheckpointFormat = 9;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {

@@ -11,7 +11,7 @@ inline void transfer(Archive& a, MaterialState& s) {
   // A new history variable must be added here (and the checkpoint format version raised,
   // run_support/checkpoint_file.hpp), or a restart would silently reset it.
   static_assert(
-      sizeof(MaterialState) == sizeof(Tensor3) + 7 * sizeof(double) + sizeof(DamageVariables) + 8,
+      sizeof(MaterialState) == sizeof(Tensor3) + 8 * sizeof(double) + sizeof(DamageVariables) + 8,
       "MaterialState changed: update transfer(Archive&, MaterialState&)");
   a.io(s.deviatoric_stress);
   a.io(s.plastic_strain);
@@ -19,6 +19,7 @@ inline void transfer(Archive& a, MaterialState& s) {
   a.io(s.temperature);
   a.io(s.damage);
   a.io(s.plastic_work);
+  a.io(s.strength_factor);
   a.io(s.damage_variables);  // whatever the damage model keeps there
   a.io(s.lighting_time);
   a.io(s.burn_fraction);

@@ -31,7 +31,8 @@ void check_kinematics(const DeformationStep& step) {
 Material::Material(std::string name, std::unique_ptr<EquationOfState> eos,
                    std::unique_ptr<HardeningLaw> hardening, std::unique_ptr<DamageModel> damage,
                    StrengthOptions strength, InitialDamageField initial_damage,
-                   std::unique_ptr<ProgrammedBurn> burn, double initial_temperature)
+                   std::unique_ptr<ProgrammedBurn> burn, double initial_temperature,
+                   StrengthImperfection imperfection)
     : name_(std::move(name)),
       eos_(std::move(eos)),
       hardening_(std::move(hardening)),
@@ -39,15 +40,18 @@ Material::Material(std::string name, std::unique_ptr<EquationOfState> eos,
       strength_(strength),
       initial_damage_(initial_damage),
       burn_(std::move(burn)),
-      initial_temperature_(initial_temperature) {}
+      initial_temperature_(initial_temperature),
+      imperfection_(std::move(imperfection)) {}
 
 double Material::initial_specific_internal_energy() const {
   return eos_->initial_specific_internal_energy();
 }
 
-MaterialState Material::initial_state(std::uint64_t global_id) const {
+MaterialState Material::initial_state(std::uint64_t global_id,
+                                      const Vector3& initial_position) const {
   MaterialState state;
   state.temperature = initial_temperature_;
+  if (hardening_) state.strength_factor = imperfection_.factor(initial_position);
   if (damage_) {
     // Eq. 31 on the scale of the model's critical damage: D0 = D0_max rand^2 D_c, so that
     // D0_max means the same for JCf and DRf (D_c = 1) and LEf (D_c < 1). See docs/materials.md.
@@ -97,7 +101,8 @@ StressUpdate Material::update(const DeformationStep& step, MaterialState& state)
   double plastic_increment = 0;
   StressUpdate out;
   const auto yield = [&](double dp, double rate) {
-    return softening * hardening_->yield_stress(state.plastic_strain + dp, rate, state.temperature);
+    return softening * state.strength_factor *
+           hardening_->yield_stress(state.plastic_strain + dp, rate, state.temperature);
   };
   // The elastic domain of the step: q <= sigma_y at the start-of-step plastic strain and the
   // step's equivalent strain rate (so unloading from a fast plastic state is elastic).
@@ -171,6 +176,10 @@ std::string Material::describe() const {
         << (damage_->switches().threshold ? std::to_string(damage_->switches().threshold_strain)
                                           : std::string("off"))
         << ", D0_max " << initial_damage_.max_damage << " (seed " << initial_damage_.seed << ")";
+    }
+    if (imperfection_.active()) {
+      d << ", yield-stress field " << imperfection_.relative_deviation() << " over "
+        << imperfection_.correlation_length() << " m";
     }
   }
   if (burn_) d << ", programmed burn at " << burn_->detonation_velocity() << " m/s";

@@ -29,6 +29,7 @@
 #include "shared_materials/material_state.hpp"
 #include "shared_materials/programmed_burn.hpp"
 #include "shared_materials/return_mapping.hpp"
+#include "shared_materials/strength_imperfection.hpp"
 #include "shared_materials/tensor.hpp"
 
 namespace ringfrag {
@@ -75,13 +76,16 @@ class Material {
   Material(std::string name, std::unique_ptr<EquationOfState> eos,
            std::unique_ptr<HardeningLaw> hardening, std::unique_ptr<DamageModel> damage,
            StrengthOptions strength, InitialDamageField initial_damage,
-           std::unique_ptr<ProgrammedBurn> burn, double initial_temperature);
+           std::unique_ptr<ProgrammedBurn> burn, double initial_temperature,
+           StrengthImperfection imperfection = {});
 
   /// The seam: advances `state` over one step and returns the stress at the end of the step.
   StressUpdate update(const DeformationStep& step, MaterialState& state) const;
 
-  /// Initial state of the point with this global id (initial damage from the seeded field, Eq. 31).
-  MaterialState initial_state(std::uint64_t global_id) const;
+  /// Initial state of the point with this global id that starts at `initial_position` [m]:
+  /// the initial damage from the seeded field (Eq. 31, by id) and the local strength factor
+  /// from the imperfection field (by position).
+  MaterialState initial_state(std::uint64_t global_id, const Vector3& initial_position) const;
 
   double reference_density() const { return eos_->reference_density(); }
   double initial_specific_internal_energy() const;
@@ -105,6 +109,7 @@ class Material {
   InitialDamageField initial_damage_;
   std::unique_ptr<ProgrammedBurn> burn_;
   double initial_temperature_;
+  StrengthImperfection imperfection_;
 };
 
 /// Builds the material described by subsection `scope` of a case file, for example:

@@ -23,6 +23,23 @@ const ParameterSpec kNewtonTolerance = {
 const ParameterSpec kInitialDamage = {
     "initial damage max", 0.0, 0, 1, "-", "D0_max of Eq. 31 (study baseline 0.1)"};
 
+// The imperfection field (shared_materials/strength_imperfection.hpp). No published value for
+// this steel: the defaults leave the material uniform, as the study's.
+const ParameterSpec kStrengthVariation = {
+    "strength variation",
+    0.0,
+    0,
+    0.3,
+    "-",
+    "relative standard deviation of the local yield stress (0: uniform material)"};
+const ParameterSpec kStrengthCorrelationLength = {
+    "strength correlation length",
+    2e-3,
+    1e-6,
+    1,
+    "m",
+    "correlation length of the yield-stress field (Gaussian covariance)"};
+
 StrengthOptions read_strength(const Scope& scope) {
   StrengthOptions o;
   o.youngs_modulus = scope.get(kYoungsModulus);
@@ -49,8 +66,9 @@ StrengthOptions read_strength(const Scope& scope) {
 }  // namespace
 
 std::vector<ParameterSpec> strength_parameter_specs() {
-  return {kYoungsModulus,      kPoissonRatio,    kSpecificHeat, kTaylorQuinney,
-          kInitialTemperature, kNewtonTolerance, kInitialDamage};
+  return {kYoungsModulus, kPoissonRatio,       kSpecificHeat,
+          kTaylorQuinney, kInitialTemperature, kNewtonTolerance,
+          kInitialDamage, kStrengthVariation,  kStrengthCorrelationLength};
 }
 
 std::unique_ptr<Material> make_material(const Scope& scope) {
@@ -64,6 +82,7 @@ std::unique_ptr<Material> make_material(const Scope& scope) {
   std::unique_ptr<DamageModel> damage;
   StrengthOptions strength{};
   InitialDamageField initial_damage;
+  StrengthImperfection imperfection;
   if (hardening_name != "none") {
     hardening = make_hardening(hardening_name, scope.sub("hardening"));
     strength = read_strength(scope);
@@ -72,6 +91,8 @@ std::unique_ptr<Material> make_material(const Scope& scope) {
     initial_damage.max_damage = scope.get(kInitialDamage);
     initial_damage.seed =
         static_cast<std::uint64_t>(scope.get_integer("seed", 1, 0, kMaxExactInteger));
+    imperfection = StrengthImperfection(scope.get(kStrengthVariation),
+                                        scope.get(kStrengthCorrelationLength), initial_damage.seed);
   }
   std::unique_ptr<ProgrammedBurn> burn;
   const std::optional<double> cj_relative_volume = eos->chapman_jouguet_relative_volume();
@@ -84,7 +105,8 @@ std::unique_ptr<Material> make_material(const Scope& scope) {
   const double temperature = scope.get(kInitialTemperature);
   const std::string name = scope.prefix().empty() ? "material" : scope.prefix();
   return std::make_unique<Material>(name, std::move(eos), std::move(hardening), std::move(damage),
-                                    strength, initial_damage, std::move(burn), temperature);
+                                    strength, initial_damage, std::move(burn), temperature,
+                                    std::move(imperfection));
 }
 
 }  // namespace ringfrag

@@ -21,6 +21,9 @@ struct MaterialState {
   double temperature = 293.0;                   ///< [K]
   double damage = 0;                            ///< D [-] (Eq. 16)
   double plastic_work = 0;  ///< W = int sigma_eq d eps_p per unit volume [J/m^3] (Eq. 24)
+  /// Local factor on the yield stress from the material's imperfection field
+  /// (shared_materials/strength_imperfection.hpp); 1 for a uniform material [-].
+  double strength_factor = 1;
   /// The damage model's own history (DRf: W_crit, Eq. 21). Material::initial_state sets the
   /// model's initial values; a state built otherwise starts at zero, so build states with it.
   DamageVariables damage_variables = {};

@@ -19,6 +19,15 @@ namespace ringfrag::sph {
 template <int dim>
 using Vec = Eigen::Matrix<double, dim, 1>;
 
+/// A point of a 1D or 2D scene as a point in space (the missing coordinates 0), as the
+/// constitutive library's position-dependent fields take it.
+template <int dim>
+Vector3 in_space(const Vec<dim>& x) {
+  Vector3 x3 = Vector3::Zero();
+  x3.head<dim>() = x;
+  return x3;
+}
+
 /// Role of a particle in fragment detection and ring diagnostics.
 enum class Role : std::uint8_t { ring = 0, explosive = 1, other = 2 };
 

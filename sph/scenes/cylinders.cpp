@@ -33,12 +33,9 @@ std::vector<std::size_t> add_sites(Scene<dim>& scene, const std::vector<Site<dim
   const double rho = m.reference_density();
   std::vector<std::size_t> innermost;
   for (const Site<dim>& site : sites) {
-    ringfrag::MaterialState state = m.initial_state(id);
-    if (const ProgrammedBurn* burn = m.burn()) {
-      Vector3 x3 = Vector3::Zero();
-      x3.head<dim>() = site.position;
-      state.lighting_time = burn->lighting_time(x3);
-    }
+    const Vector3 x3 = in_space(site.position);
+    ringfrag::MaterialState state = m.initial_state(id, x3);
+    if (const ProgrammedBurn* burn = m.burn()) state.lighting_time = burn->lighting_time(x3);
     if (site.radial_layer == 0) innermost.push_back(scene.particles.size());
     const double h = scene.settings.smoothing_factor * std::pow(site.volume, 1.0 / dim);
     scene.particles.add(site.position, Vec<dim>::Zero(), rho * site.volume, rho,

@@ -57,7 +57,7 @@ Scene<2> build_noh(const Parameters& parameters) {
       const double angle = 2.0 * M_PI * (j + 0.5 * static_cast<double>(k % 2)) / n;
       const Vec<2> unit(std::cos(angle), std::sin(angle));
       s.particles.add(r * unit, -inflow * unit, mass, rho0, e0, s.settings.smoothing_factor * dx, 0,
-                      Role::other, id, gas.initial_state(id));
+                      Role::other, id, gas.initial_state(id, in_space(Vec<2>(r * unit))));
       ++id;
     }
   }

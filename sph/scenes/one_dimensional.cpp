@@ -18,7 +18,8 @@ void add_slab(Scene<1>& scene, int index, Role role, double lower, double upper,
   for (double x = lower + 0.5 * dx; x < upper; x += dx) {
     const std::uint64_t id = next_id++;
     scene.particles.add(Vec<1>(x), Vec<1>(velocity), rho * dx, rho, specific_energy,
-                        smoothing_factor * dx, index, role, id, m.initial_state(id));
+                        smoothing_factor * dx, index, role, id,
+                        m.initial_state(id, in_space(Vec<1>(x))));
   }
 }
 
@@ -57,7 +58,8 @@ Scene<1> build_sod(const Parameters& p) {
       const double xp = x + (next - cumulative) / rho;
       const double pressure = step(xp, p_left, p_right), density = step(xp, rho_left, rho_right);
       s.particles.add(Vec<1>(xp), Vec<1>(0.0), mass, density, pressure / ((gamma - 1) * density),
-                      h_factor * mass / density, 0, Role::other, id, gas.initial_state(id));
+                      h_factor * mass / density, 0, Role::other, id,
+                      gas.initial_state(id, in_space(Vec<1>(xp))));
       ++id;
       next += mass;
     }

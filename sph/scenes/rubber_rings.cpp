@@ -74,7 +74,7 @@ Scene<2> build_rubber_rings(const Parameters& parameters) {
         if (r < inner || r >= outer) continue;
         s.particles.add(centre + offset, velocity, rho0 * dx * dx, rho0,
                         m.initial_specific_internal_energy(), s.settings.smoothing_factor * dx, 0,
-                        Role::ring, id, m.initial_state(id));
+                        Role::ring, id, m.initial_state(id, in_space(Vec<2>(centre + offset))));
         ++id;
       }
     }

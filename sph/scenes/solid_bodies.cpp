@@ -31,7 +31,7 @@ std::size_t add_point(Scene<dim>& scene, const Vec<dim>& x, const Vec<dim>& v, d
   const double rho = m.reference_density();
   scene.particles.add(x, v, rho * std::pow(dx, dim), rho, m.initial_specific_internal_energy(),
                       scene.settings.smoothing_factor * dx, 0, Role::other, id,
-                      m.initial_state(id));
+                      m.initial_state(id, in_space(x)));
   return scene.particles.n_real - 1;
 }
 

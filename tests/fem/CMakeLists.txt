@@ -1,7 +1,7 @@
 # FE model tests: the element kinematics and failure rule (gtest, no deal.II) and the
 # verification scenes at a small size (python checks running build/bin/ringfrag-fem, some on
 # 2 MPI ranks).
-add_executable(ringfrag-fem-tests test_hexahedron.cpp test_erosion.cpp)
+add_executable(ringfrag-fem-tests test_hexahedron.cpp test_erosion.cpp test_fragments.cpp)
 target_link_libraries(ringfrag-fem-tests PRIVATE ringfrag_hexahedron GTest::gtest_main)
 gtest_discover_tests(ringfrag-fem-tests DISCOVERY_TIMEOUT 60)
 # The explicit model itself (deal.II, one MPI rank) on a few elements: the energy balance.

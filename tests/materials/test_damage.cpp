@@ -125,9 +125,11 @@ TEST(Damage, DolinskiRittelStartsBeforeItsOnsetInEveryInitialState) {
   // Material::initial_state takes the model's declared initial W_crit (negative: not reached),
   // whatever the initial damage.
   const auto m = test::steel("set damage = DRf\nset initial damage max = 0.3\n");
-  for (std::uint64_t id : {0u, 1u, 12345u}) EXPECT_LT(m->initial_state(id).damage_variables[0], 0);
+  for (std::uint64_t id : {0u, 1u, 12345u})
+    EXPECT_LT(m->initial_state(id, Vector3::Zero()).damage_variables[0], 0);
   const DamageVariables zero{};
-  EXPECT_EQ(test::steel("set damage = LEf\n")->initial_state(0).damage_variables, zero);
+  EXPECT_EQ(test::steel("set damage = LEf\n")->initial_state(0, Vector3::Zero()).damage_variables,
+            zero);
 }
 
 TEST(Damage, DolinskiRittelSofteningInTheFullStressUpdate) {
@@ -162,7 +164,7 @@ TEST(Damage, CouplingFactorOfEquation25) {
 
 TEST(Damage, FailedPointCarriesNoDeviatoricStressAndNoTension) {
   const auto m = test::steel("set damage = JCf\n");
-  MaterialState state = m->initial_state(0);
+  MaterialState state = m->initial_state(0, Vector3::Zero());
   state.damage = 0.999999;
   DeformationStep step;
   step.rate_of_deformation = Vector3(1e4, -0.3e4, -0.3e4).asDiagonal();
@@ -186,7 +188,7 @@ TEST(Damage, InitialDamageIsScaledByTheCriticalDamage) {
       "subsection damage\nset D_c = 0.25\nend\n");
   double sum = 0;
   const int n = 200000;
-  for (int id = 0; id < n; ++id) sum += m->initial_state(id).damage;
+  for (int id = 0; id < n; ++id) sum += m->initial_state(id, Vector3::Zero()).damage;
   // Standard error of the mean: 0.075 sqrt(4/45 / n) = 5e-5.
   EXPECT_NEAR(sum / n, 0.3 * 0.25 / 3.0, 2.5e-4);
 }

@@ -67,7 +67,7 @@ TEST(Registration, ToyDamageKeepsItsOwnHistoryFromItsDeclaredInitialValues) {
   // increments of 0.01 at eta = 1/3: D = 10 * 0.01 / 0.2 = 0.5, 10 steps, 0.2 - 0.1 = 0.1 left.
   // An eleventh at eta = -0.5 is cut off (eta < -1/3, Section 2.4): nothing changes.
   const auto m = toy_steel();
-  MaterialState state = m->initial_state(0);
+  MaterialState state = m->initial_state(0, Vector3::Zero());
   EXPECT_EQ(state.damage_variables[0], 0.0);
   EXPECT_EQ(state.damage_variables[1], 0.2);
   DamageInput in;

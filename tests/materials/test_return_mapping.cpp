@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "tools/material_point/material_point.hpp"
 #include "test_support.hpp"
+#include "tools/material_point/material_point.hpp"
 
 namespace ringfrag {
 namespace {
@@ -23,7 +23,7 @@ StressUpdate strain_step(const Material& m, MaterialState& state, double axial_r
 TEST(ReturnMapping, NewtonEndsOnTheYieldSurfaceWithinTheCutoff) {
   for (const char* hardening : {"JC fit", "CS fit", "RK"}) {
     const auto m = test::steel(std::string("set hardening = ") + hardening + "\n");
-    MaterialState state = m->initial_state(0);
+    MaterialState state = m->initial_state(0, Vector3::Zero());
     const double dt = 1e-7, rate = 5e4;  // strain increment 5e-3 per step, far beyond yield
     for (int n = 0; n < 20; ++n) strain_step(*m, state, rate, dt);
     // Consistency: sigma_eq = sigma_y(eps_p, d eps_p / dt, T at the start of the last step).
@@ -62,7 +62,7 @@ TEST(ReturnMapping, PlasticFlowPreservesVolume) {
 
 TEST(ReturnMapping, UnloadingIsElastic) {
   const auto m = test::steel("set hardening = JC fit\n");
-  MaterialState state = m->initial_state(0);
+  MaterialState state = m->initial_state(0, Vector3::Zero());
   const double dt = 1e-7, rate = 1e4;
   for (int n = 0; n < 50; ++n) strain_step(*m, state, rate, dt);  // 5 % strain, plastic
   const double plastic = state.plastic_strain;
@@ -101,7 +101,7 @@ TEST(ReturnMapping, JaumannAndHughesWingetRotateAStressWithoutChangingIt) {
   // Hughes-Winget, to second order in W dt for Jaumann).
   for (const char* rate : {"Hughes-Winget", "Jaumann"}) {
     const auto m = test::steel(std::string("set objective rate = ") + rate + "\n");
-    MaterialState state = m->initial_state(0);
+    MaterialState state = m->initial_state(0, Vector3::Zero());
     state.deviatoric_stress << 200e6, 50e6, 0, 50e6, -100e6, 0, 0, 0, -100e6;
     const double q0 = von_mises(state.deviatoric_stress);
     DeformationStep step;

@@ -106,8 +106,8 @@ std::vector<PathSample> drive_material_point(const Material& material,
   if (!(settings.strain_rate != 0) || !(settings.max_strain > 0) || settings.steps < 1) {
     throw InputError("material point: need strain rate != 0, max strain > 0 and steps >= 1");
   }
-  PointState point{material.initial_state(settings.point_id), material.reference_density(),
-                   material.initial_specific_internal_energy()};
+  PointState point{material.initial_state(settings.point_id, Vector3::Zero()),
+                   material.reference_density(), material.initial_specific_internal_energy()};
   point.material.temperature = settings.initial_temperature;
   const double dt = settings.max_strain / std::fabs(settings.strain_rate) / settings.steps;
   // Elastic Poisson contraction as the first guess of the lateral rate.

@@ -14,7 +14,7 @@ namespace {
 Scene<1> build_toy_column(const Parameters& p) {
   Scene<1> s = start_scene<1>("toy stretching column", p, 2e-3, 10e-6);
   const double dx = s.settings.particle_spacing;
-  const double length = p.get_double_in("toy column/length", 0.2, 1e-3, 10);        // [m]
+  const double length = p.get_double_in("toy column/length", 0.2, 1e-3, 10);       // [m]
   const double rate = p.get_double_in("toy column/stretching rate", 1e4, 0, 1e7);  // k [1/s]
   add_material(s, p, "steel");
   const Material& steel = *s.materials[0];
@@ -23,7 +23,7 @@ Scene<1> build_toy_column(const Parameters& p) {
   for (double x = -0.5 * length + 0.5 * dx; x < 0.5 * length; x += dx, ++id) {
     s.particles.add(Vec<1>(x), Vec<1>(rate * x), rho * dx, rho,
                     steel.initial_specific_internal_energy(), s.settings.smoothing_factor * dx, 0,
-                    Role::ring, id, steel.initial_state(id));
+                    Role::ring, id, steel.initial_state(id, in_space(Vec<1>(x))));
   }
   return s;
 }
