@@ -9,7 +9,8 @@
 #                       products applied in it (ring_load.csv), in SPH and FE, up to the first
 #                       separation, against the run itself: expansion.png, hoop_stress.png,
 #                       metrics.md, tracers.png, tracers.md (stress, plastic strain, temperature
-#                       at the same material points)
+#                       at the same material points); cracks.png, cracks.txt: the crack
+#                       angles of the SPH run and of the FE ring on the same load to the end
 # and the study's material calibration setting (Section 2.6, Figure 2) on one material point:
 #   out/material/static_<law>_<damage>/     quasi-static tension (1e-3 1/s, 293 K, isothermal),
 #                                           without damage and with LEf coupled at c = 0.3
@@ -34,9 +35,10 @@ last=$(ls "$ring"/snapshots/snapshot_*.h5 | tail -n 1)
 # "Recorded ring load"), with the case's damage, up to the first separation (the first
 # fragment_count.csv row with 2 or more fragments; the end time if none). About 2 min.
 separation=$(awk -F, 'NR > 1 && $2 >= 2 { print $1; exit }' "$ring/fragment_count.csv")
-replay_end=${separation:-$(/usr/bin/python3 -c "import json; print(json.load(open('$ring/summary.json'))['end_time_s'])")}
-replay=(--end-time "$replay_end" --set "bore/loading=recorded load"
-  --set "bore/load file=$PWD/$ring/ring_load.csv")
+end_time=$(/usr/bin/python3 -c "import json; print(json.load(open('$ring/summary.json'))['end_time_s'])")
+replay_end=${separation:-$end_time}
+load=(--set "bore/loading=recorded load" --set "bore/load file=$PWD/$ring/ring_load.csv")
+replay=(--end-time "$replay_end" "${load[@]}")
 pressure=out/ring_1x1_pressure
 build/bin/ringfrag-sph cases/ring_1x1_pressure.prm "${replay[@]}" -o "$pressure/sph_replay" --no-plot
 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np "$(nproc)" \
@@ -46,6 +48,15 @@ labels=(--label "SPH, explosive" --label "SPH, replayed load" --label "FE, repla
   "${labels[@]}" -o out/ring_1x1/compare
 /usr/bin/python3 compare/tracer_compare.py "$ring" "$pressure/sph_replay" "$pressure/fem_replay" \
   "${labels[@]}" -o out/ring_1x1/compare
+# Where the ring breaks, checked by the FE: the same replay to the SPH run's end time, the FE
+# ring breaking by element erosion; the crack angles of both (the material's imperfection field
+# is the same in both solvers, docs/imperfection.md). About 30 s.
+OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np "$(nproc)" \
+  build/bin/ringfrag-fem cases/ring_1x1_pressure.prm "${load[@]}" --end-time "$end_time" \
+  -o "$pressure/fem_fracture"
+/usr/bin/python3 compare/crack_match.py "$ring" "$pressure/fem_fracture" --label "SPH, explosive" \
+  --label "FE, replayed load" --figure out/ring_1x1/compare/cracks.png |
+  tee out/ring_1x1/compare/cracks.txt
 
 drive=build/bin/ringfrag-material
 python=/usr/bin/python3
@@ -68,5 +79,6 @@ done
   --title "Quasi-static tension, 293 K: JC fit, CS fit, RK, without damage and with LEf (c = 0.3)" \
   "${static_curves[@]}"
 echo "run-main: ring plots in $ring (ring.png, crack_pattern.png, fragments.png);" \
-     "SPH/FE comparison in out/ring_1x1/compare (expansion.png, hoop_stress.png, metrics.md);" \
+     "SPH/FE comparison in out/ring_1x1/compare (expansion.png, hoop_stress.png, metrics.md," \
+     "cracks.png);" \
      "material plots in $out (static_curves.png, */stress_strain.png)"

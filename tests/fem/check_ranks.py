@@ -50,6 +50,20 @@ def main():
               f"{one['n_eroded']} / {two['n_eroded']} of {one['n_elements']}")
         if worst > 1e-6:
             failures.append(f"histories differ by {worst:.2e} > 1e-6")
+    # The fragment lists (fem/fragments.hpp): the same count on both, and every element's mass
+    # in a fragment or in the dust: fragments + dust = the ring's mass, rho pi (ro^2 - ri^2) h =
+    # 7800 x pi (28.6^2 - 19.05^2) mm^2 x 9.5 mm = 0.105934 kg, within the mesh's faceting
+    # (0.5 %: the polygon of ~60 sides at 2.5 mm holds ~0.2 % less than the circle).
+    for label, summary, folder in (("1 rank", one, "one"), ("2 ranks", two, "two")):
+        frag = np.atleast_1d(np.genfromtxt(work / folder / "fragments.csv", delimiter=",",
+                                           names=True)["mass_kg"])
+        total = frag.sum() + summary["dust_mass_kg"]
+        print(f"{label}: {summary['n_fragments']} fragment(s), fragments + dust {total:.6f} kg")
+        if len(frag) != summary["n_fragments"] or abs(total / 0.105934 - 1) > 5e-3:
+            failures.append(f"{label}: {len(frag)} fragments in fragments.csv (summary "
+                            f"{summary['n_fragments']}), fragments + dust {total:.6f} kg")
+    if one["n_fragments"] != two["n_fragments"]:
+        failures.append(f"fragments {one['n_fragments']} (1 rank) vs {two['n_fragments']}")
     if one["n_eroded"] != two["n_eroded"]:
         failures.append(f"eroded elements {one['n_eroded']} (1 rank) vs {two['n_eroded']}")
     cells, fields = read_last_mesh(work / "two" / "mesh")
