@@ -72,7 +72,7 @@ def main(argv=None):
     ap.add_argument("--min-mass", type=float, default=MIN_MASS_KG * 1e3, help="grams (default 1)")
     ap.add_argument("--tolerance", type=float, default=TOLERANCE_DEG, help="degrees (default 10)")
     ap.add_argument("--label", action="append", default=[], help="one per run, in order")
-    ap.add_argument("--figure", help="PNG: the cracks of every run on one polar plot")
+    ap.add_argument("--figure", help="PNG: the cracks of every run, one row each")
     a = ap.parse_args(argv)
     if len(a.runs) < 2:
         ap.error("give at least two runs")
@@ -93,15 +93,19 @@ def main(argv=None):
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig = plt.figure(figsize=(5.5, 5.5))
-        ax = fig.add_subplot(projection="polar")
-        for k, (label, c) in enumerate(zip(labels, cracks)):
-            r = 1.0 + 0.25 * k
-            ax.plot(np.radians(np.linspace(0, 360, 361)), np.full(361, r), lw=0.5, color="0.8")
-            ax.plot(np.radians(c), np.full(len(c), r), "o", label=f"{label} ({len(c)})")
-        ax.set_rticks([])
-        ax.set_title(f"crack angles (fragments >= {a.min_mass:g} g)")
-        ax.legend(loc="lower left", bbox_to_anchor=(-0.15, -0.15), fontsize=7)
+        fig, ax = plt.subplots(figsize=(7.5, 0.45 * len(cracks) + 1.2))
+        for x in cracks[0]:
+            ax.axvspan(x - a.tolerance, x + a.tolerance, color="0.9", lw=0)
+        for k, c in enumerate(cracks):
+            ax.plot(c, np.full(len(c), k), "|", ms=14, mew=2.5)
+        ax.set_yticks(range(len(cracks)))
+        ax.set_yticklabels([f"{label} ({len(c)})" for label, c in zip(labels, cracks)])
+        ax.set_ylim(len(cracks) - 0.5, -0.5)
+        ax.set_xlim(0, 360)
+        ax.set_xticks(range(0, 361, 45))
+        ax.set_xlabel("crack angle about the ring's axis [deg]")
+        ax.set_title(f"cracks between fragments >= {a.min_mass:g} g; grey: within "
+                     f"{a.tolerance:g} deg of the first run's", fontsize=9)
         fig.savefig(a.figure, dpi=130, bbox_inches="tight")
     return 0
 
