@@ -109,6 +109,7 @@ std::vector<PathSample> drive_material_point(const Material& material,
   PointState point{material.initial_state(settings.point_id, Vector3::Zero()),
                    material.reference_density(), material.initial_specific_internal_energy()};
   point.material.temperature = settings.initial_temperature;
+  point.material.strength_factor = 1.0;  // the mean material: no place, no imperfection field
   const double dt = settings.max_strain / std::fabs(settings.strain_rate) / settings.steps;
   // Elastic Poisson contraction as the first guess of the lateral rate.
   double lateral_rate = -material.strength().poisson_ratio * settings.strain_rate;
