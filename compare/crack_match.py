@@ -18,7 +18,6 @@ imperfection field of shared_materials/strength_imperfection.hpp, the same in bo
 not where their discretisations happen to put a crack.
 """
 import argparse
-import math
 import os
 import sys
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "run_support/atomic_file.hpp"
+#include "run_support/fragment_table.hpp"
 
 namespace ringfrag::fem {
 namespace {
@@ -228,9 +229,7 @@ class FragmentOutput : public Output {
         comm_(comm),
         root_(dealii::Utilities::MPI::this_mpi_process(comm) == 0) {}
 
-  void start(const ExplicitModel&) override {
-    count_ << "time_s,n_fragments,largest_fragment_kg,dust_mass_kg\n";
-  }
+  void start(const ExplicitModel&) override { count_ << fragment_count_header(); }
   void at_snapshot(const ExplicitModel& model, const NoSnapshotData&) override {
     last_ = find_element_fragments(gather_pieces(model, comm_));
     count_.precision(9);
@@ -239,6 +238,8 @@ class FragmentOutput : public Output {
   }
   void finish(const ExplicitModel& model, const NoSnapshotData&, RunStatus,
               JsonObject& summary) override {
+    // Of the state the run ends in: after a numerical failure or a signal that is not the last
+    // snapshot's, and last_ is not in the checkpoint.
     last_ = find_element_fragments(gather_pieces(model, comm_));
     summary.integer("n_fragments", static_cast<std::int64_t>(last_.fragments.size()));
     summary.number("largest_fragment_kg", largest());
@@ -249,12 +250,10 @@ class FragmentOutput : public Output {
     count.commit();
     AtomicFile f(directory_ / "fragments.csv");
     f.stream().precision(9);
-    f.stream() << "fragment_id,mass_kg,n_particles,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
+    f.stream() << fragments_header();
     for (std::size_t i = 0; i < last_.fragments.size(); ++i) {
       const ElementFragment& g = last_.fragments[i];
-      f.stream() << i << ',' << g.mass << ',' << g.elements << ',' << g.centre[0] << ','
-                 << g.centre[1] << ',' << g.centre[2] << ',' << g.velocity[0] << ','
-                 << g.velocity[1] << ',' << g.velocity[2] << '\n';
+      write_fragment_row(f.stream(), i, g.mass, g.elements, g.centre, g.velocity);
     }
     f.commit();
   }

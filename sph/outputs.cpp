@@ -5,6 +5,7 @@
 #include <cstring>
 #include <iomanip>
 
+#include "run_support/fragment_table.hpp"
 #include "sph/diagnostics.hpp"
 #include "sph/output/snapshot_writer.hpp"
 #include "sph/parallel/distributed_fragments.hpp"
@@ -107,9 +108,7 @@ class FragmentOutput : public Output<dim> {
         directory_(c.directory),
         count_(c.ranks, c.directory / "fragment_count.csv") {}
 
-  void start(const Simulation<dim>&) override {
-    count_.stream() << "time_s,n_fragments,largest_fragment_kg,dust_mass_kg\n";
-  }
+  void start(const Simulation<dim>&) override { count_.stream() << fragment_count_header(); }
   void at_snapshot(const Simulation<dim>& sim, const FragmentList<dim>& f) override {
     count_.stream() << sim.time() << ',' << f.fragments.size() << ',' << largest(f) << ','
                     << f.dust_mass << '\n';
@@ -131,14 +130,11 @@ class FragmentOutput : public Output<dim> {
   }
   void write_fragments(const FragmentList<dim>& list) const {
     AtomicFile f(directory_ / "fragments.csv");
-    f.stream() << "fragment_id,mass_kg,n_particles,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
+    f.stream() << fragments_header();
     for (std::size_t i = 0; i < list.fragments.size(); ++i) {
       const Fragment<dim>& g = list.fragments[i];
-      Vector3 x = Vector3::Zero(), v = Vector3::Zero();
-      x.head<dim>() = g.centre;
-      v.head<dim>() = g.velocity;
-      f.stream() << i << ',' << g.mass << ',' << g.particles << ',' << x[0] << ',' << x[1] << ','
-                 << x[2] << ',' << v[0] << ',' << v[1] << ',' << v[2] << '\n';
+      write_fragment_row(f.stream(), i, g.mass, g.particles, in_space(g.centre),
+                         in_space(g.velocity));
     }
     f.commit();
   }
