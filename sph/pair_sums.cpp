@@ -72,12 +72,12 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {};
-  double divergence = 0, heating = 0, other_work = 0;
+  double divergence = 0, heating = 0, other_work = 0, laplacian = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
 #pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
-                               divergence, heating, other_work, flagged, other_material)      \
-    reduction(max : max_mu)
+                               divergence, heating, other_work, flagged, other_material,      \
+                               laplacian) reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     double x_ab[dim], dv[dim], grad[dim];
@@ -103,6 +103,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     if constexpr (solid) {
       const double same = material_of[b] == material ? vb : 0.0;  // V_b or 0, no branch
       other_material += material_of[b] == material ? 0.0 : 1.0;
+      laplacian += same * (centre.rho - density[b]) * gradient_factor[k];
       for (int i = 0; i < dim; ++i)
         for (int j = 0; j < dim; ++j) {
           velocity_sum[i * dim + j] += dv[i] * (same * grad[j]);
@@ -125,6 +126,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       s.moment[i][j] = moment[i * dim + j];
     }
   s.divergence = divergence;
+  s.density_laplacian = 2.0 * laplacian;
   s.viscous_heating = heating;
   s.other_work = other_work;
   s.max_mu = max_mu;

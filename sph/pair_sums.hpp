@@ -64,8 +64,11 @@ struct RateSums {
   double velocity_sum[dim][dim] = {};  ///< sum V_b (v_b - v_a)_i grad_j W, same material
   double moment[dim][dim] = {};        ///< -sum V_b (x_a - x_b)_i grad_j W, same material
   double divergence = 0;               ///< sum V_b (v_b - v_a) . grad W, all neighbours
-  double viscous_heating = 0;          ///< 1/2 sum m_b Pi_ab (v_a - v_b) . grad W
-  double max_mu = 0;                   ///< max |mu_ab| (time step)
+  /// Laplacian of the density from the same material's neighbours (Brookshaw 1985),
+  /// 2 sum V_b (rho_a - rho_b) x_ab . grad W / r^2 [kg/m^5] (solids only: density diffusion)
+  double density_laplacian = 0;
+  double viscous_heating = 0;  ///< 1/2 sum m_b Pi_ab (v_a - v_b) . grad W
+  double max_mu = 0;           ///< max |mu_ab| (time step)
   /// sum m_b (v_b - v_a) . grad W over the other materials' neighbours when they exchange only
   /// pressure (then `weighted` holds the own material's)
   double other_work = 0;

@@ -537,13 +537,22 @@ void Simulation<dim>::compute_rates() {
     // Strength materials use their own (corrected) velocity gradient: with the products'
     // motion in it, the steel at the bore dilated, went into tension and failed in the first
     // microseconds (18 % of the 1:1 ring failed by 10 us, against 4 % this way).
-    p_.density_rate[a] = -rho * gradient.trace();
+    p_.density_rate[a] = -rho * gradient.trace() + density_diffusion(a, s.density_laplacian);
     stress_power_[a].setZero();
     stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
     p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating +
                         interface_power(a, s.other_work / (rho * rho));
     max_mu_[a] = s.max_mu;
   }
+}
+
+template <int dim>
+double Simulation<dim>::density_diffusion(std::size_t a, double density_laplacian) const {
+  // Molteni & Colagrossi 2009: delta h c lap(rho), a diffusion of coefficient delta h c that
+  // damps the layer-to-layer density mode the symmetric momentum equation cannot see (an
+  // alternating pressure exerts no force on an interior particle; docs/sph.md "The dust").
+  const double delta = numerics_[p_.material[a]].density_diffusion;
+  return delta * p_.smoothing_length[a] * p_.sound_speed[a] * density_laplacian;
 }
 
 template <int dim>

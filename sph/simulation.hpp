@@ -52,6 +52,9 @@ struct MaterialNumerics {
   double viscosity_linear = 1.0;     ///< alpha (Monaghan 1992) [-]
   double viscosity_quadratic = 2.0;  ///< beta [-]
   double artificial_stress = 0.0;    ///< epsilon of Gray et al. 2001 (0: off) [-]
+  /// delta of Molteni & Colagrossi 2009's density diffusion, d rho/dt += delta h c lap(rho)
+  /// over the material's own particles (0: off; updated-Lagrangian strength materials) [-]
+  double density_diffusion = 0.0;
   /// Total-Lagrangian bonds for this (strength) material instead of Eq. 1's pairs between its
   /// particles (sph/total_lagrangian.hpp)
   bool total_lagrangian = false;
@@ -326,6 +329,8 @@ class Simulation {
   /// (interface_pressure_contact), for the trapezoidal correction
   std::vector<double> other_power_;
   void compute_summation_density();
+  /// delta h c lap(rho) of particle a's material (0 where its density diffusion is off)
+  double density_diffusion(std::size_t a, double density_laplacian) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise
   double interface_power(std::size_t a, double other_power);

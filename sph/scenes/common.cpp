@@ -60,6 +60,16 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
     throw InputError(sph.path("artificial stress") +
                      " > 0 with the total-Lagrangian formulation: its bonds need none (set 0)");
   }
+  // Density diffusion (Molteni & Colagrossi 2009) in the continuity equation of a strength
+  // material's particles, against the layer-to-layer density mode of the rings' walls; off by
+  // default (it damps elastic waves), 0.1 in the ring scenes (docs/sph.md, "Density
+  // diffusion"). The bonds integrate their own density.
+  entry.numerics.density_diffusion =
+      sph.get({"density diffusion", 0.0, 0, 1, "-", "delta of Molteni & Colagrossi 2009"});
+  if (entry.numerics.density_diffusion > 0 && (!strength || entry.numerics.total_lagrangian)) {
+    throw InputError(sph.path("density diffusion") +
+                     " > 0 needs an updated-Lagrangian strength material (set 0)");
+  }
   if (entry.numerics.total_lagrangian) read_bond_numerics(sph, entry.numerics);
   return entry;
 }

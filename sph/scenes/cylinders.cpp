@@ -54,14 +54,22 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
   return copy;
 }
 
-/// Copy of the case with the study's uncorrected velocity gradient (Eq. 1) as its default. With
-/// the Randles-Libersky correction (the solver's default for strength materials) the 1:1 ring
-/// without damage broke into 8 pieces at 110 us, which a ring without a fracture model must not
-/// do (the study's Figure 1); uncorrected it stays one piece to 120 us (docs/sph.md, "Velocity-
-/// gradient correction in the rings").
-Parameters with_uncorrected_gradient(const Parameters& p) {
+/// Copy of the case with the rings' SPH numerics as its defaults:
+/// - the study's uncorrected velocity gradient (Eq. 1). With the Randles-Libersky correction
+///   (the solver's default for strength materials) the 1:1 ring without damage broke into 8
+///   pieces at 110 us, which a ring without a fracture model must not do (the study's Figure 1);
+///   uncorrected it stays one piece to 120 us (docs/sph.md, "Velocity-gradient correction in
+///   the rings");
+/// - the steel's density diffusion, delta = 0.1 (Molteni & Colagrossi 2009's value): without it
+///   the wall carries a layer-to-layer density mode excited at the bore, and 17 % of the 1:1
+///   ring failed by its tension (docs/sph.md, "Density diffusion"). Not the solver's default:
+///   it damps elastic waves (the oscillating plate lost 20 % of its amplitude, the rubber rings
+///   their rebound), which the rings, in plastic flow from the first microseconds, do not carry.
+Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
+  const bool bonds = copy.get_string("steel/sph/formulation", "") == "total Lagrangian";
+  if (!bonds) set_default(copy, "steel/sph/density diffusion", "0.1");
   return copy;
 }
 
@@ -71,7 +79,7 @@ Scene<3> build_ring(const Parameters& parameters) {
   const ringfrag::RingDimensions d = read_ring_dimensions(parameters);
   // Point initiation on the axis at the free end of the 45 mm extension (REFERENCE.md section 1).
   const Parameters p = with_default_detonation_point(
-      with_uncorrected_gradient(parameters), "0, 0, " + std::to_string(-d.charge_extension_left));
+      with_ring_numerics(parameters), "0, 0, " + std::to_string(-d.charge_extension_left));
   Scene<3> s = start_scene<3>("ring", p, 1.5e-3, 120e-6);
   const double dx = s.settings.particle_spacing;
   add_material(s, p, "steel");
@@ -99,7 +107,7 @@ Scene<3> build_ring(const Parameters& parameters) {
 
 Scene<3> build_ring_pressure(const Parameters& parameters) {
   // The same formulation as the ring on its charge, so the two loadings compare like for like.
-  const Parameters p = with_uncorrected_gradient(parameters);
+  const Parameters p = with_ring_numerics(parameters);
   const ringfrag::RingDimensions d = read_ring_dimensions(p);
   Scene<3> s = start_scene<3>("ring pressure", p, 1.5e-3, 30e-6);
   const double dx = s.settings.particle_spacing;

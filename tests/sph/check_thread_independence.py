@@ -9,8 +9,8 @@ so a run with --threads 1 and one with --threads 2 must write bitwise identical 
 case (cases/verify_sod.prm, its default dx), a short ring (cases/ring_1x1.prm --dx 3e-3
 --end-time 3e-6) and the same ring broken into pieces: at dx = 3 mm with its charge extensions
 cut to 12 mm (as tests/sph_parallel/check_ranks.py, which asserts the same across MPI ranks; the
-full 45 / 32 mm charge runs away at this coarse dx, docs/sph.md "Particle layouts") to 80 us,
-where it has broken (6 fragments at 70 us); that run must give at least 2 fragments, so that the
+full 45 / 32 mm charge runs away at this coarse dx, docs/sph.md "Particle layouts") to 100 us,
+where it has broken (4 fragments at 100 us, 3 at 90 us); that run must give at least 2 fragments, so that the
 fragment list is tested and not one piece. On a difference, prints the first differing line of
 each file and fails.
 """
@@ -21,7 +21,7 @@ from pathlib import Path
 RUNS = {
     "sod": ("verify_sod.prm", []),
     "ring": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "3e-6"]),
-    "ring_fragments": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "80e-6",
+    "ring_fragments": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "100e-6",
                                         "--set", "ring/charge extension left=12e-3",
                                         "--set", "ring/charge extension right=12e-3"]),
 }

@@ -326,5 +326,67 @@ TEST(PairSums, UniformFluidSumsAgreeWithTheGeneralSums) {
   }
 }
 
+/// A regular n^3 lattice of spacing dx, h = 1.2 dx (the rings'), at rest, with the density field
+/// rho(x) and masses rho dx^3 (every V_b = dx^3).
+template <class Density>
+Cloud regular_lattice(int n, Density rho) {
+  Cloud c;
+  const double dx = 1e-3;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector3d x = dx * Eigen::Vector3d(i, j, k);
+        c.add(x, Eigen::Vector3d::Zero(), rho(x) * dx * dx * dx, rho(x), 1.2 * dx, 0.0);
+      }
+  c.find_neighbours();
+  c.artificial_stress.assign(9 * c.size(), 0.0);
+  return c;
+}
+
+TEST(PairSums, DensityLaplacianOfAQuadraticFieldAndItsConservation) {
+  // rho = rho0 (1 + q (x^2 + 2 y^2 - z^2) / L^2) about the centre: lap(rho) = 4 q rho0 / L^2
+  // (2 + 4 - 2) everywhere. Brookshaw's 2 sum V_b (rho_a - rho_b) x_ab . grad W / r^2 at a
+  // particle with a full support on the lattice: for f = x^2, f_a - f_b = x_ab (2 x_a - x_ab),
+  // the 2 x_a term sums to 0 by the lattice's symmetry and the rest is 2 m2 with the lattice
+  // second moment m2 = -sum_b dx^3 x_ab^2 (dW/dr)/r (integral: 1). For the cubic spline at
+  // h = 1.2 dx, summed by hand over the 7^3 offsets within 2 h (python, 2026-12-23):
+  // m2 = 0.98168857. So the sum is 0.98168857 lap(rho), to round-off.
+  const double rho0 = 7800, q = 0.01, length = 5e-3, centre = 5e-3;
+  auto rho = [&](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d d = x - Eigen::Vector3d::Constant(centre);
+    return rho0 * (1 + q * (d[0] * d[0] + 2 * d[1] * d[1] - d[2] * d[2]) / (length * length));
+  };
+  const Cloud c = regular_lattice(11, rho);
+  const PairInputs<3> in = c.inputs();
+  const double exact = 4 * q * rho0 / (length * length);
+  for (std::size_t a : {std::size_t(5 * 121 + 5 * 11 + 5), std::size_t(4 * 121 + 6 * 11 + 5)}) {
+    const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    EXPECT_NEAR(s.density_laplacian, 0.98168857 * exact, 1e-7 * exact) << "particle " << a;
+  }
+  // The pair terms are antisymmetric (equal h and V): sum_a V_a lap(rho)_a = 0 over the whole
+  // cloud, its free surfaces included, so the diffusion moves density without creating any.
+  double total = 0, scale = 0;
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    const double term =
+        c.volume[a] * rate_sums<3, true>(in, a, c.begin[a], c.end[a]).density_laplacian;
+    total += term;
+    scale += std::fabs(term);
+  }
+  EXPECT_LT(std::fabs(total), 1e-12 * scale);
+}
+
+TEST(PairSums, DensityLaplacianIgnoresTheOtherMaterial) {
+  // Across an interface the density jumps (steel 7800 against products ~1700): the diffusion
+  // acts within one material only, so a uniform steel next to products sees lap(rho) = 0.
+  Cloud c =
+      regular_lattice(7, [](const Eigen::Vector3d& x) { return x[0] < 3e-3 ? 7800.0 : 1700.0; });
+  for (std::size_t a = 0; a < c.size(); ++a) c.material[a] = c.x(a)[0] < 3e-3 ? 0 : 1;
+  const PairInputs<3> in = c.inputs();
+  const std::size_t a = 2 * 49 + 3 * 7 + 3;  // x = 2 dx: steel with product neighbours
+  ASSERT_EQ(c.material[a], 0);
+  const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+  EXPECT_EQ(s.density_laplacian, 0.0);
+}
+
 }  // namespace
 }  // namespace ringfrag::sph

@@ -18,6 +18,8 @@ ringfrag_sph_check(detonation_variable_h check_detonation.py --variable-h)
 ringfrag_sph_check(gurney check_gurney.py)
 ringfrag_sph_check(thread_independence check_thread_independence.py)
 ringfrag_sph_check(ring_without_damage check_ring_without_damage.py)
+# Radial equilibrium of the ring wall: no layer-to-layer stress mode (docs/sph.md "Density diffusion").
+ringfrag_sph_check(wall_equilibrium check_wall_equilibrium.py)
 ringfrag_sph_check(oscillating_plate check_oscillating_plate.py)
 ringfrag_sph_check(taylor_bar check_taylor_bar.py)
 ringfrag_sph_check(ring_pressure check_ring_pressure.py)

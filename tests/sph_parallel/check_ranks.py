@@ -4,7 +4,7 @@
     check_ranks.py EXE SOURCE_DIR WORK_DIR ring|bonds|sod
 
 ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm with its charge extensions cut to 12 mm
-      (as tests/sph/check_restart.py) to 80 us, where it has broken into pieces (6 at 70 us),
+      (as tests/sph/check_restart.py) to 100 us, where it has broken into pieces (4 at 100 us),
       on 1 rank and on 2 ranks. (With the full 45 / 32 mm extensions, the ring's default until
       issue 13, the products in the long lower extension ran away at this coarse dx once the
       charge had its exact mass: density to 0 within a few steps at 20-31 us, "invalid state",
@@ -102,7 +102,7 @@ def check_snapshots(one, two, n, failures):
 
 def ring(exe, source, work):
     case = source / "cases" / "ring_1x1.prm"
-    args = ("--dx", "3e-3", "--end-time", "80e-6", "--set", "ring/charge extension left=12e-3",
+    args = ("--dx", "3e-3", "--end-time", "100e-6", "--set", "ring/charge extension left=12e-3",
             "--set", "ring/charge extension right=12e-3")
     one, two = work / "ring_ranks1", work / "ring_ranks2"
     s1 = run(exe, case, one, *args, ranks=1)
