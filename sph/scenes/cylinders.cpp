@@ -68,8 +68,10 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
 Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
+  // (not for the bonds, which integrate their own density, nor a steel without strength)
   const bool bonds = copy.get_string("steel/sph/formulation", "") == "total Lagrangian";
-  if (!bonds) set_default(copy, "steel/sph/density diffusion", "0.1");
+  const bool fluid = copy.get_string("steel/hardening", "") == "none";
+  if (!bonds && !fluid) set_default(copy, "steel/sph/density diffusion", "0.1");
   return copy;
 }
 
