@@ -24,7 +24,7 @@ at most 1.5e10 x 9.5e-3 / 2 = 0.07 GPa. Criteria:
     layers (the amplitude of a pattern alternating from layer to layer), is at most 0.15 GPa: a
     smooth profile has about 0.
 Before the density diffusion (`steel/sph/density diffusion = 0`) this run gave, at 30 us,
-sigma_rr = +0.60 +1.45 -1.31 +0.75 -0.46 -0.45 +0.50 GPa from the bore out (mode 1.20 GPa; this
+sigma_rr = +0.60 +1.45 -1.31 +0.75 -0.46 +0.50 GPa from the bore out (mode 1.20 GPa; this
 check fails), and in the damaged ring the second layer failed by that tension.
 """
 import glob
@@ -47,6 +47,12 @@ MODE_BOUND = 0.15e9  # Pa
 def read(path):
     with h5py.File(path, "r") as h:
         return {k: h[k][...] for k in h.keys()}, float(h.attrs["time"])
+
+
+def layer_centres(values, gap=1e-4):
+    """The layout's layers along one coordinate: distinct values closer than 0.1 mm merged."""
+    v = np.sort(values)
+    return np.array([g.mean() for g in np.split(v, np.flatnonzero(np.diff(v) > gap) + 1)])
 
 
 def layer_profile(snapshot, r0_of, rc, zc):
@@ -76,8 +82,8 @@ def main():
     x0 = first["position"][steel]
     radius0 = np.hypot(x0[:, 0], x0[:, 1])
     order = np.argsort(ids)
-    rc = np.unique(np.round(radius0, 6))
-    zc = np.unique(np.round(x0[:, 2], 6))
+    rc = layer_centres(radius0)
+    zc = layer_centres(x0[:, 2])
 
     def r0_of(query):
         at = order[np.searchsorted(ids[order], query)]
