@@ -135,7 +135,8 @@ def bonds(exe, source, work):
     args = ("--dx", "3e-3", "--end-time", "40e-6", "--set", "ring/charge extension left=12e-3",
             "--set", "ring/charge extension right=12e-3",
             "--set", "steel/sph/formulation=total Lagrangian",
-            "--set", "steel/sph/artificial stress=0")
+            "--set", "steel/sph/artificial stress=0",
+            "--set", "steel/sph/density diffusion=0")
     serial, threads, ranks = work / "bonds_1x1", work / "bonds_1x2", work / "bonds_2x1"
     s1 = run(exe, case, serial, *args, ranks=1)
     run(exe, case, threads, *args, "--threads", "2", ranks=1)
