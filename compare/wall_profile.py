@@ -62,7 +62,8 @@ def profiles(run, times_us):
         kz = np.abs(x0[at, 2][:, None] - zc[None, :]).argmin(axis=1)
         x = s["position"][keep]
         stress = s["stress"][keep].reshape(-1, 3, 3)
-        c, sn = np.cos(np.arctan2(x[:, 1], x[:, 0])), np.sin(np.arctan2(x[:, 1], x[:, 0]))
+        theta = np.arctan2(x[:, 1], x[:, 0])
+        c, sn = np.cos(theta), np.sin(theta)
         srr = c * c * stress[:, 0, 0] + 2 * c * sn * stress[:, 0, 1] + sn * sn * stress[:, 1, 1]
         stt = sn * sn * stress[:, 0, 0] - 2 * c * sn * stress[:, 0, 1] + c * c * stress[:, 1, 1]
         inner = (kz > 0) & (kz < zc.size - 1)
