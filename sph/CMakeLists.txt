@@ -37,6 +37,7 @@ add_library(ringfrag_sph_archive STATIC
   simulation.cpp
   pair_sums.cpp
   total_lagrangian.cpp
+  crack_surface.cpp
   checkpoint.cpp
   kernel.cpp
   fragments.cpp

@@ -25,7 +25,7 @@ bool intact_ring(const Particles<dim>& p, std::size_t i) {
 
 template <int dim>
 FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<dim>& search,
-                                 std::size_t min_particles) {
+                                 std::size_t min_particles, const CrackSurface<dim>* cracks) {
   const std::size_t n = p.n_real;
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -38,7 +38,7 @@ FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<
       if (!intact_ring(p, b)) continue;
       // Bonded particles hold together by their bonds, the others within the kernel support
       // (the lists reach further for a particle with stretched bonds).
-      const bool linked = p.bonded[a] && p.bonded[b] ? bonded_pair(p, a, b)
+      const bool linked = p.bonded[a] && p.bonded[b] ? bonded_pair(p, a, b, cracks)
                                                      : search.distance2(k) < support * support;
       if (!linked) continue;
       const std::size_t ra = find_root(parent, a), rb = find_root(parent, b);
@@ -92,11 +92,11 @@ FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<
   return out;
 }
 
-template FragmentList<1> find_fragments(const Particles<1>&, const NeighbourSearch<1>&,
-                                        std::size_t);
-template FragmentList<2> find_fragments(const Particles<2>&, const NeighbourSearch<2>&,
-                                        std::size_t);
-template FragmentList<3> find_fragments(const Particles<3>&, const NeighbourSearch<3>&,
-                                        std::size_t);
+template FragmentList<1> find_fragments(const Particles<1>&, const NeighbourSearch<1>&, std::size_t,
+                                        const CrackSurface<1>*);
+template FragmentList<2> find_fragments(const Particles<2>&, const NeighbourSearch<2>&, std::size_t,
+                                        const CrackSurface<2>*);
+template FragmentList<3> find_fragments(const Particles<3>&, const NeighbourSearch<3>&, std::size_t,
+                                        const CrackSurface<3>*);
 
 }  // namespace ringfrag::sph

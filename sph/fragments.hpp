@@ -37,8 +37,12 @@ struct FragmentList {
 };
 
 /// Fragments of the current state; `search` must hold the lists of the current positions.
+/// `cracks`: the failed particles that cut bonds (sph/crack_surface.hpp), none if null.
+template <int dim>
+class CrackSurface;
 template <int dim>
 FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<dim>& search,
-                                 std::size_t min_particles = 2);
+                                 std::size_t min_particles = 2,
+                                 const CrackSurface<dim>* cracks = nullptr);
 
 }  // namespace ringfrag::sph

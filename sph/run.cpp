@@ -168,7 +168,8 @@ void SphRun<dim>::read_schedule(const Parameters& parameters) {
 /// The fragments of the current state, and every output told of them.
 template <int dim>
 FragmentList<dim> snapshot(const Simulation<dim>& sim, OutputList<dim>& outputs) {
-  FragmentList<dim> f = find_fragments_across_ranks(sim.particles(), Ranks::world());
+  FragmentList<dim> f =
+      find_fragments_across_ranks(sim.particles(), Ranks::world(), 2, &sim.cracks());
   for (auto& o : outputs) o->at_snapshot(sim, f);
   return f;
 }

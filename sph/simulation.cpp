@@ -79,6 +79,13 @@ Simulation<dim>::Simulation(Particles<dim> particles,
 
 template <int dim>
 void Simulation<dim>::distribute(DomainDecomposition<dim>* decomposition) {
+  const bool cuts = std::any_of(numerics_.begin(), numerics_.end(),
+                                [](const MaterialNumerics& n) { return n.crack_cut_radius > 0; });
+  if (decomposition && decomposition->ranks().distributed() && cuts) {
+    throw std::invalid_argument(
+        "Simulation: `crack cut radius` > 0 runs on one MPI rank only (the crack surface is not "
+        "yet exchanged between ranks; docs/sph.md \"Total-Lagrangian steel\")");
+  }
   if (decomposition && decomposition->ranks().distributed() && !boundaries_.periodic.empty()) {
     throw std::invalid_argument(
         "Simulation: periodic boundaries are not supported on more than one MPI rank (no scene "
@@ -121,7 +128,12 @@ void Simulation<dim>::flag_bonded() {
 
 template <int dim>
 void Simulation<dim>::build_bonds() {
-  if (has_bonds_) bonds_.build(p_, search_, pair_gradient_.data(), first_boundary_ghost(), kernel_);
+  if (!has_bonds_) return;
+  if (crack_cut_radius_.empty()) {
+    for (const MaterialNumerics& n : numerics_) crack_cut_radius_.push_back(n.crack_cut_radius);
+  }
+  cracks_.rebuild(p_, crack_cut_radius_);
+  bonds_.build(p_, search_, pair_gradient_.data(), first_boundary_ghost(), kernel_, &cracks_);
 }
 
 template <int dim>
@@ -512,22 +524,18 @@ void Simulation<dim>::compute_rates() {
     // only where M is a mild distortion of the identity (interior ~ 1, half-space ~ 0.5). In the
     // expanding products an anisotropic M amplified noise until the particles blew up (1:1
     // ring, t = 16.7 us, at the products' free front below the ring).
-    const bool at_interface = strength && !settings_.gradient_correction &&
-                              s.other_material_neighbours > 0 &&
-                              settings_.interface_gradient_correction != InterfaceCorrection::off;
-    const bool corrected = strength && (settings_.gradient_correction || at_interface);
+    const RateCorrection correction = rate_correction(strength, s.other_material_neighbours);
     const double det = moment.determinant();
     if (!strength) {
       gradient.template topLeftCorner<dim, dim>().diagonal().setConstant(s.divergence / dim);
-    } else if (corrected && det > 0.2 && det < 5.0) {
+    } else if (correction != RateCorrection::none && det > 0.2 && det < 5.0) {
       gradient.template topLeftCorner<dim, dim>() = velocity_sum * moment.inverse();
     } else {
       gradient.template topLeftCorner<dim, dim>() = velocity_sum;
     }
     const double rho = p_.density[a];
     p_.velocity_gradient[a] = gradient;
-    if (at_interface &&
-        settings_.interface_gradient_correction == InterfaceCorrection::divergence) {
+    if (correction == RateCorrection::divergence) {
       p_.velocity_gradient[a].template topLeftCorner<dim, dim>() =
           velocity_sum;  // rate uncorrected
     }
@@ -544,6 +552,27 @@ void Simulation<dim>::compute_rates() {
                         interface_power(a, s.other_work / (rho * rho));
     max_mu_[a] = s.max_mu;
   }
+}
+
+template <int dim>
+typename Simulation<dim>::RateCorrection Simulation<dim>::rate_correction(
+    bool strength, int other_material_neighbours) const {
+  if (!strength) return RateCorrection::none;
+  if (settings_.gradient_correction) return RateCorrection::full;
+  if (other_material_neighbours > 0) {  // at an interface: `interface gradient correction`
+    switch (settings_.interface_gradient_correction) {
+      case InterfaceCorrection::off:
+        return RateCorrection::none;
+      case InterfaceCorrection::full:
+        return RateCorrection::full;
+      case InterfaceCorrection::divergence:
+        return RateCorrection::divergence;
+    }
+  }
+  // Inside and at free surfaces. Not at the interface: there the corrected divergence of the
+  // bore pushed the 1:1 ring 2.7 % faster by 30 us and failed its top corner, under the
+  // products, from 11 us (docs/sph.md, "The end faces").
+  return settings_.divergence_correction ? RateCorrection::divergence : RateCorrection::none;
 }
 
 template <int dim>

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "shared_materials/material.hpp"
+#include "sph/crack_surface.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_sums.hpp"
@@ -61,6 +62,9 @@ struct MaterialNumerics {
   double hourglass_control = 0.0;         ///< alpha of Ganzenmueller 2015 on the bonds [-]
   double bulk_viscosity_linear = 0.06;    ///< Q1 of the bonded particles' bulk viscosity [-]
   double bulk_viscosity_quadratic = 1.5;  ///< Q2 [-]
+  /// A failed particle cuts the bonds it lies on, within this factor times its spacing
+  /// V0^(1/dim) of the bond (sph/crack_surface.hpp; 0: it cuts only its own) [-]
+  double crack_cut_radius = 0.0;
 };
 
 /// Periodicity along one axis: x in [lower, upper).
@@ -114,6 +118,13 @@ struct SimulationSettings {
   /// gradient_correction is off: `full` (strain rate and continuity) or `divergence` (the
   /// continuity equation only; the strain rate stays uncorrected). docs/sph.md, "The dust".
   InterfaceCorrection interface_gradient_correction = InterfaceCorrection::off;
+  /// With gradient_correction off: the continuity equation of every strength particle without
+  /// another material's neighbours (inside, at free surfaces) takes the corrected divergence
+  /// tr(L M^-1), exact for a linear velocity field at a free surface too, while the deviatoric
+  /// strain rate stays Eq. 1's. Uncorrected, a particle whose kernel is cut by a face (M_nn ~
+  /// 0.5 against ~ 0.8 along it) reads an isochoric flow as a dilatation and goes into
+  /// hydrostatic tension (docs/sph.md, "The end faces").
+  bool divergence_correction = false;
   /// Verlet skin of the neighbour candidates, as a fraction of the largest kernel support: the
   /// candidate lists (and ghosts) are rebuilt only when a particle has moved (plus grown its h)
   /// by more than half the skin; 0 rebuilds every step. The neighbours are the same either way.
@@ -238,6 +249,8 @@ class Simulation {
   /// The failures of this rank's particles so far, in the order they happened (a particle
   /// that migrates later stays in the list of the rank where it failed).
   const std::vector<FailureRecord>& failures() const { return failures_; }
+  /// The failed particles that cut bonds (sph/crack_surface.hpp), as of the last step.
+  const CrackSurface<dim>& cracks() const { return cracks_; }
 
   /// Saves or restores the state the next steps depend on (sph/checkpoint.cpp).
   void transfer(Archive& archive);
@@ -330,6 +343,10 @@ class Simulation {
   std::vector<double> other_power_;
   void compute_summation_density();
   /// delta h c lap(rho) of particle a's material (0 where its density diffusion is off)
+  /// How a particle's velocity gradient is corrected for a truncated support (M^-1): not at
+  /// all, fully (strain rate and continuity) or in the continuity equation's divergence only.
+  enum class RateCorrection { none, full, divergence };
+  RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
   double density_diffusion(std::size_t a, double density_laplacian) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise
@@ -362,7 +379,9 @@ class Simulation {
   // Total-Lagrangian bonds (sph/total_lagrangian.hpp); all empty without such a material.
   bool has_bonds_ = false;  ///< some material is total-Lagrangian
   BondNetwork<dim> bonds_;
-  std::vector<std::uint8_t> torn_;  ///< per real particle: F inverted or K singular
+  CrackSurface<dim> cracks_;              ///< the failed particles that cut bonds
+  std::vector<double> crack_cut_radius_;  ///< per material (MaterialNumerics::crack_cut_radius)
+  std::vector<std::uint8_t> torn_;        ///< per real particle: F inverted or K singular
   /// Per real particle, from the forces loop; kept to the next step's first half kick (its work)
   std::vector<Vec<dim>> hourglass_acceleration_;
   double hourglass_work_ = 0;  ///< [J] EnergyBalance::hourglass_work

@@ -49,15 +49,26 @@ Tensor3 padded(const Eigen::Matrix<double, dim, dim>& m) {
 template <int dim>
 void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>& search,
                              const double* gradient_factor, std::size_t first_boundary_ghost,
-                             const Kernel<dim>& kernel) {
+                             const Kernel<dim>& kernel, const CrackSurface<dim>* cracks) {
   const std::size_t n = p.n_real;
   // Entry k of a's list: a bond, another pair within the kernel support, or neither (the lists
   // reach further than the kernel for a particle with stretched bonds: a pair beyond 2 h_ab adds
   // nothing to Eq. 1's sums but its approach rate to the time step).
   enum class Pair { bond, other, beyond };
+  // Only a particle near a failed one can have a cut bond (most have none: skip the test).
+  std::vector<std::uint8_t> near_crack(n, 0);
+  if (cracks != nullptr && !cracks->empty()) {
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t a = 0; a < n; ++a) {
+      const double reach = 2.0 * p.reference_smoothing_length[a];
+      near_crack[a] = p.bonded[a] && cracks->near(p.initial_position[a], reach);
+    }
+  }
   const auto classify = [&](std::size_t a, std::size_t k) {
     const std::size_t b = search[k];
-    if (b < first_boundary_ghost && bonded_pair(p, a, b)) return Pair::bond;
+    if (b < first_boundary_ghost && bonded_pair(p, a, b, near_crack[a] ? cracks : nullptr)) {
+      return Pair::bond;
+    }
     const double support = p.smoothing_length[a] + p.smoothing_length[b];
     return search.distance2(k) < support * support ? Pair::other : Pair::beyond;
   };

@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/crack_surface.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_sums.hpp"
@@ -45,11 +46,15 @@ namespace ringfrag::sph {
 
 /// Whether particles a and b are bonded (b a real particle or another rank's: not a wall mirror
 /// or periodic image, which the caller excludes).
+/// `cracks`: the failed particles that cut bonds (sph/crack_surface.hpp), none if null.
 template <int dim>
-bool bonded_pair(const Particles<dim>& p, std::size_t a, std::size_t b) {
+bool bonded_pair(const Particles<dim>& p, std::size_t a, std::size_t b,
+                 const CrackSurface<dim>* cracks = nullptr) {
   if (!(p.bonded[a] && p.bonded[b]) || p.material[a] != p.material[b]) return false;
   const double reach = p.reference_smoothing_length[a] + p.reference_smoothing_length[b];
-  return (p.initial_position[a] - p.initial_position[b]).squaredNorm() < reach * reach;
+  const Vec<dim>&xa = p.initial_position[a], &xb = p.initial_position[b];
+  if ((xa - xb).squaredNorm() >= reach * reach) return false;
+  return cracks == nullptr || !cracks->cuts(xa, xb);
 }
 
 /// One bond of a particle, as its rates and forces read it.
@@ -86,9 +91,10 @@ class BondNetwork {
   /// Splits the neighbour lists of every bonded real particle into bonds and other pairs, with
   /// the kernel-gradient correction K^-1 of each. Neighbours from first_boundary_ghost on (wall
   /// mirrors, periodic images) are never bonds. `gradient_factor`: the lists' current (dW/dr)/r.
+  /// `cracks`: the failed particles that cut bonds, none if null.
   void build(const Particles<dim>& p, const NeighbourSearch<dim>& search,
              const double* gradient_factor, std::size_t first_boundary_ghost,
-             const Kernel<dim>& kernel);
+             const Kernel<dim>& kernel, const CrackSurface<dim>* cracks = nullptr);
 
   std::size_t bonds_begin(std::size_t a) const { return bond_offset_[a]; }
   std::size_t bonds_end(std::size_t a) const { return bond_offset_[a + 1]; }

@@ -20,7 +20,8 @@ struct RingRecord {
 
 template <int dim>
 FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ranks& ranks,
-                                              std::size_t min_particles) {
+                                              std::size_t min_particles,
+                                              const CrackSurface<dim>* cracks) {
   using Record = RingRecord<dim>;
   std::vector<std::size_t> ring;
   for (std::size_t a = 0; a < p.n_real; ++a) {
@@ -78,7 +79,7 @@ FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ran
     NeighbourSearch<dim> search;
     if (any_active) {
       search.build(q, 0.0);
-      out = find_fragments(q, search, min_particles);
+      out = find_fragments(q, search, min_particles, cracks);
     } else {  // no active ring particle: everything is dust
       for (std::size_t k = 0; k < n; ++k) out.ring_mass += q.mass[k];
       out.dust_mass = out.ring_mass;
@@ -100,11 +101,11 @@ FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ran
   return out;
 }
 
-template FragmentList<1> find_fragments_across_ranks(const Particles<1>&, const Ranks&,
-                                                     std::size_t);
-template FragmentList<2> find_fragments_across_ranks(const Particles<2>&, const Ranks&,
-                                                     std::size_t);
-template FragmentList<3> find_fragments_across_ranks(const Particles<3>&, const Ranks&,
-                                                     std::size_t);
+template FragmentList<1> find_fragments_across_ranks(const Particles<1>&, const Ranks&, std::size_t,
+                                                     const CrackSurface<1>*);
+template FragmentList<2> find_fragments_across_ranks(const Particles<2>&, const Ranks&, std::size_t,
+                                                     const CrackSurface<2>*);
+template FragmentList<3> find_fragments_across_ranks(const Particles<3>&, const Ranks&, std::size_t,
+                                                     const CrackSurface<3>*);
 
 }  // namespace ringfrag::sph

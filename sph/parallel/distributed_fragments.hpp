@@ -16,8 +16,10 @@ namespace ringfrag::sph {
 
 /// On rank 0: the full list. On every rank: fragment_of for its own real particles (the other
 /// members are empty on the other ranks). Collective.
+/// `cracks`: the failed particles that cut bonds (one rank only; Simulation refuses them on more).
 template <int dim>
 FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ranks& ranks,
-                                              std::size_t min_particles = 2);
+                                              std::size_t min_particles = 2,
+                                              const CrackSurface<dim>* cracks = nullptr);
 
 }  // namespace ringfrag::sph

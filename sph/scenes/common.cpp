@@ -23,6 +23,10 @@ void read_bond_numerics(const Scope& sph, MaterialNumerics& n) {
       sph.get({"bulk viscosity linear", 0.06, 0, 10, "-", "Q1, LS-DYNA default (bonds)"});
   n.bulk_viscosity_quadratic =
       sph.get({"bulk viscosity quadratic", 1.5, 0, 10, "-", "Q2, LS-DYNA default (bonds)"});
+  // A failed particle cuts the bonds it lies on within this factor times its spacing
+  // (sph/crack_surface.hpp: 0.75 > 1/sqrt 2 cuts every bond across a complete failed layer)
+  n.crack_cut_radius =
+      sph.get({"crack cut radius", 0.0, 0, 2, "-", "x V0^(1/dim); 0: no cuts (bonds)"});
 }
 
 }  // namespace
@@ -142,6 +146,7 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
   const std::string interface = parameters.get_string("interface gradient correction", "off");
   s.interface_gradient_correction = static_cast<InterfaceCorrection>(
       select_by_name("interface gradient correction", interface, {"off", "full", "divergence"}));
+  s.divergence_correction = parameters.get_bool("divergence correction", false);
   s.neighbour_skin = parameters.get_double_in("neighbour skin", 0.15, 0.0, 1.0);
   s.artificial_stress_across_materials =
       parameters.get_bool("artificial stress across materials", true);

@@ -4,7 +4,9 @@
 // exact for linear fields), whatever the stretch; the hourglass control is then zero; the bond
 // forces conserve momentum and their power is minus the stress power sum_a V0_a P_a : dF_a for
 // any stresses and velocities (the discrete identity that conserves energy); a failed particle's
-// bonds are gone; a particle compressed fivefold or inverted is torn out.
+// bonds are gone; a particle compressed fivefold or inverted is torn out; a failed particle cuts
+// the bonds it lies on (sph/crack_surface.hpp), so that a failed layer, bridged by the bonds of
+// 2.4 dx otherwise, separates the block.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -12,6 +14,8 @@
 #include <random>
 #include <vector>
 
+#include "sph/crack_surface.hpp"
+#include "sph/fragments.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/total_lagrangian.hpp"
@@ -177,6 +181,66 @@ TEST(Bonds, AFailedParticleLosesItsBonds) {
     for (std::size_t k = block.bonds.bonds_begin(n); k < block.bonds.bonds_end(n); ++k)
       EXPECT_NE(block.bonds.bond(k).other, centre);
   }
+}
+
+TEST(CrackSurface, CutsABondWithinItsRadiusAndBetweenItsEnds) {
+  // One failed particle at the origin, V0 = (1 mm)^3, factor 0.5: rho_c = 0.5 mm (hand values).
+  Particles<kDim> p;
+  p.add(Vec3::Zero(), Vec3::Zero(), 7.8e-6, 7800, 0.0, 1.2e-3, 0, Role::ring, 0, MaterialState{});
+  p.history[0].failed = true;
+  CrackSurface<kDim> cracks;
+  cracks.rebuild(p, {0.5});
+  const double mm = 1e-3;
+  EXPECT_TRUE(cracks.cuts(Vec3(-mm, 0.4 * mm, 0), Vec3(mm, 0.4 * mm, 0)));      // 0.4 mm off
+  EXPECT_FALSE(cracks.cuts(Vec3(-mm, 0.6 * mm, 0), Vec3(mm, 0.6 * mm, 0)));     // 0.6 mm off
+  EXPECT_FALSE(cracks.cuts(Vec3(0.1 * mm, 0, 0), Vec3(2 * mm, 0, 0)));          // c not between
+  EXPECT_TRUE(cracks.cuts(Vec3(-mm, -mm, 0.3 * mm), Vec3(mm, mm, -0.3 * mm)));  // through it
+  EXPECT_TRUE(cracks.near(Vec3(1.4 * mm, 0, 0), mm));                           // 1.4 < 1 + 0.5 mm
+  EXPECT_FALSE(cracks.near(Vec3(1.6 * mm, 0, 0), mm));
+  cracks.rebuild(p, {0.0});  // factor 0: the material cuts nothing
+  EXPECT_TRUE(cracks.empty());
+}
+
+/// Fails the layer k = 2 of the block (z ~ 2 dx) and counts the bonds across it (one end below
+/// z = 1.5 dx, the other above 2.5 dx) and the fragments, with the cut radius `factor`.
+struct FailedLayer {
+  std::size_t across = 0, fragments = 0;
+};
+FailedLayer fail_layer(double factor) {
+  Block block(Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Zero());
+  for (std::size_t n = 0; n < block.p.size(); ++n) {
+    if (n % 6 == 2) {  // particle (i, j, k) is n = 36 i + 6 j + k
+      block.p.history[n].failed = true;
+      block.p.bonded[n] = 0;
+    }
+  }
+  CrackSurface<kDim> cracks;
+  cracks.rebuild(block.p, {factor});
+  block.bonds.build(block.p, block.search, block.gradient_factor.data(), block.p.size(),
+                    block.kernel, &cracks);
+  FailedLayer out;
+  const double dx = Block::dx;
+  for (std::size_t n = 0; n < block.p.size(); ++n) {
+    for (std::size_t k = block.bonds.bonds_begin(n); k < block.bonds.bonds_end(n); ++k) {
+      const double za = block.p.initial_position[n][2];
+      const double zb = block.p.initial_position[block.bonds.bond(k).other][2];
+      out.across += std::min(za, zb) < 1.5 * dx && std::max(za, zb) > 2.5 * dx;
+    }
+  }
+  out.fragments = find_fragments(block.p, block.search, 2, &cracks).fragments.size();
+  return out;
+}
+
+TEST(Bonds, AFailedLayerCutsEveryBondAcrossItAndSeparatesTheBlock) {
+  // Without cuts the bonds of 2.4 dx bridge one failed layer: the block stays one piece.
+  const FailedLayer bridged = fail_layer(0.0);
+  EXPECT_GT(bridged.across, 100u);
+  EXPECT_EQ(bridged.fragments, 1u);
+  // rho_c = 0.75 dx > dx / sqrt 2: no bond crosses a complete failed layer (the jitter of
+  // 0.15 dx roughens it), and the two sides are two fragments.
+  const FailedLayer cut = fail_layer(0.75);
+  EXPECT_EQ(cut.across, 0u);
+  EXPECT_EQ(cut.fragments, 2u);
 }
 
 }  // namespace
