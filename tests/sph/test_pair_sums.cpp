@@ -150,6 +150,26 @@ TEST(PairSums, CorrectedSumsGiveTheExactGradientOfALinearVelocityField) {
   }
 }
 
+TEST(PairSums, UncorrectedDivergenceDilatesAFaceParticleInAnIsochoricFlow) {
+  // The expanding ring's flow: stretch along the face (hoop), thinning across it, tr G = 0.
+  // A particle of the face layer has half a kernel normal to the face (M_zz ~ 0.5) and ~ 0.8
+  // along it, so Eq. 1's uncorrected divergence, tr(G M), is ~ (0.8 - 0.4 - 0.25) 1e4 > 0: the
+  // face reads a dilatation and goes into hydrostatic tension (docs/sph.md, "The end faces").
+  // The corrected divergence tr(G M M^-1) is exactly 0 (`divergence correction`).
+  const Eigen::Matrix3d G = Eigen::Vector3d(1e4, -0.5e4, -0.5e4).asDiagonal();  // [1/s]
+  const Cloud c = lattice(9, G, 5);
+  const PairInputs<3> in = c.inputs();
+  const std::size_t face = 4 * 81 + 4 * 9 + 8, inside = 4 * 81 + 4 * 9 + 4;
+  const RateSums<3> s = rate_sums<3, true>(in, face, c.begin[face], c.end[face]);
+  const Eigen::Matrix3d velocity_sum = Eigen::Matrix3d::Map(&s.velocity_sum[0][0]).transpose();
+  const Eigen::Matrix3d moment = Eigen::Matrix3d::Map(&s.moment[0][0]).transpose();
+  EXPECT_NEAR(moment(2, 2), 0.5, 0.1);
+  EXPECT_GT(velocity_sum.trace(), 0.1e4);
+  EXPECT_LT(std::abs((velocity_sum * moment.inverse()).trace()), 1e-9 * G.norm());
+  const RateSums<3> t = rate_sums<3, true>(in, inside, c.begin[inside], c.end[inside]);
+  EXPECT_LT(std::abs(Eigen::Matrix3d::Map(&t.velocity_sum[0][0]).trace()), 0.05e4);
+}
+
 TEST(PairSums, SymmetricForcesConserveMomentum) {
   Eigen::Matrix3d G;
   G << -3e4, 1e3, 0, 2e3, -1e4, 5e3, 0, -1e3, -2e4;  // compressing: the viscosity acts
