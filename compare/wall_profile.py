@@ -3,7 +3,7 @@
 and the pressure of the intact steel away from the end faces (docs/sph.md, "Density diffusion").
 
     /usr/bin/python3 compare/wall_profile.py RUN [RUN ...] [--times 15,30] [--label L ...]
-                                             [--figure PNG]
+                                             [--axial] [--figure PNG]
 
 RUN is an SPH ring run's output directory (snapshots/); the layers are those of the
 cylindrical layout, found from the particles' initial radii in the first snapshot (each particle
@@ -13,6 +13,10 @@ against the layer's initial depth, one panel per time, one line per run. In a fr
 sigma_rr is small and smooth (radial equilibrium, tests/sph/check_wall_equilibrium.py); a
 pattern alternating from layer to layer is the density mode that the steel's density diffusion
 removes.
+
+--axial: per axial layer instead, from the top face down, over the radial layers between the
+bore's and the outer one: the medians of sigma_zz, sigma_tt and p. A traction-free end face
+carries sigma_zz ~ 0 (docs/sph.md, "The end faces").
 """
 import argparse
 import glob
@@ -37,9 +41,10 @@ def layer_centres(values, gap=1e-4):
     return np.array([g.mean() for g in np.split(v, breaks)])
 
 
-def profiles(run, times_us):
-    """{time: (depth [mm], sigma_rr, sigma_tt, p [GPa])} of one run at the snapshots nearest
-    the asked times."""
+def profiles(run, times_us, axial=False):
+    """{time: (depth [mm], rows)} of one run at the snapshots nearest the asked times; rows per
+    radial layer from the bore (sigma_rr, sigma_tt, p [GPa]) or, `axial`, per axial layer from
+    the top face (sigma_zz, sigma_tt, p)."""
     files = sorted(glob.glob(str(Path(run) / "snapshots" / "snapshot_*.h5")))
     if not files:
         raise SystemExit(f"wall_profile: no snapshots in {run}")
@@ -66,13 +71,18 @@ def profiles(run, times_us):
         c, sn = np.cos(theta), np.sin(theta)
         srr = c * c * stress[:, 0, 0] + 2 * c * sn * stress[:, 0, 1] + sn * sn * stress[:, 1, 1]
         stt = sn * sn * stress[:, 0, 0] - 2 * c * sn * stress[:, 0, 1] + c * c * stress[:, 1, 1]
-        inner = (kz > 0) & (kz < zc.size - 1)
+        if axial:
+            inner, layer, centres = (k > 0) & (k < rc.size - 1), zc.size - 1 - kz, zc[::-1]
+            first = stress[:, 2, 2]
+        else:
+            inner, layer, centres = (kz > 0) & (kz < zc.size - 1), k, rc
+            first = srr
         rows = []
-        for j in range(rc.size):
-            q = inner & (k == j)
+        for j in range(centres.size):
+            q = inner & (layer == j)
             rows.append([np.median(v[q]) / 1e9 if q.any() else np.nan
-                         for v in (srr, stt, s["pressure"][keep])])
-        result[time * 1e6] = ((rc - rc[0]) * 1e3, np.array(rows))
+                         for v in (first, stt, s["pressure"][keep])])
+        result[time * 1e6] = (np.abs(centres - centres[0]) * 1e3, np.array(rows))
     return result
 
 
@@ -81,16 +91,19 @@ def main():
     a.add_argument("runs", nargs="+")
     a.add_argument("--times", default="15,30", help="us, comma-separated (nearest snapshots)")
     a.add_argument("--label", action="append", default=[])
+    a.add_argument("--axial", action="store_true",
+                   help="per axial layer from the top face (sigma_zz) instead of per radial one")
     a.add_argument("--figure")
     args = a.parse_args()
+    first, where = ("sigma_zz", "top face") if args.axial else ("sigma_rr", "bore")
     times = [float(t) for t in args.times.split(",")]
     labels = args.label + [Path(r).name for r in args.runs[len(args.label):]]
-    data = [profiles(run, times) for run in args.runs]
+    data = [profiles(run, times, args.axial) for run in args.runs]
     for label, prof in zip(labels, data):
         for t, (depth, rows) in prof.items():
-            print(f"{label}, t = {t:.1f} us (layer 0 = bore; depth of the layer centre from the "
-                  "first layer's, mm)")
-            print("| layer | depth [mm] | sigma_rr [GPa] | sigma_tt [GPa] | p [GPa] |")
+            print(f"{label}, t = {t:.1f} us (layer 0 = {where}; depth of the layer centre from "
+                  "the first layer's, mm)")
+            print(f"| layer | depth [mm] | {first} [GPa] | sigma_tt [GPa] | p [GPa] |")
             print("|---:|---:|---:|---:|---:|")
             for j, (d, row) in enumerate(zip(depth, rows)):
                 print(f"| {j} | {d:.2f} | {row[0]:+.2f} | {row[1]:+.2f} | {row[2]:+.2f} |")
@@ -107,8 +120,8 @@ def main():
                 axes[0][col].set_title(f"t = {t:.0f} us")
         for col in range(len(times)):
             axes[0][col].axhline(0, color="0.6", lw=0.8)
-            axes[1][col].set_xlabel("layer depth from the bore layer [mm]")
-        axes[0][0].set_ylabel("sigma_rr, median [GPa]")
+            axes[1][col].set_xlabel(f"layer depth from the {where} layer [mm]")
+        axes[0][0].set_ylabel(f"{first}, median [GPa]")
         axes[1][0].set_ylabel("sigma_tt, median [GPa]")
         axes[0][0].legend(fontsize=8)
         fig.tight_layout()
