@@ -71,12 +71,13 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const int* material_of = in.material;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
-  double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {};
+  double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {},
+                        filled[dim * dim] = {};
   double divergence = 0, heating = 0, other_work = 0, laplacian = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
 #pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
-                               divergence, heating, other_work, flagged, other_material,      \
+                               filled[:dim * dim], divergence, heating, other_work, flagged, other_material,      \
                                laplacian) reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
@@ -108,6 +109,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
         for (int j = 0; j < dim; ++j) {
           velocity_sum[i * dim + j] += dv[i] * (same * grad[j]);
           moment[i * dim + j] -= x_ab[i] * (same * grad[j]);
+          filled[i * dim + j] -= x_ab[i] * (vb * grad[j]);
         }
     }
     const double mu =
@@ -124,6 +126,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       s.weighted[i][j] = weighted[i * dim + j];
       s.velocity_sum[i][j] = velocity_sum[i * dim + j];
       s.moment[i][j] = moment[i * dim + j];
+      s.filled_moment[i][j] = filled[i * dim + j];
     }
   s.divergence = divergence;
   s.density_laplacian = 2.0 * laplacian;

@@ -63,7 +63,10 @@ struct RateSums {
   double weighted[dim][dim] = {};      ///< sum m_b (v_b - v_a)_i grad_j W (energy, Eq. 1)
   double velocity_sum[dim][dim] = {};  ///< sum V_b (v_b - v_a)_i grad_j W, same material
   double moment[dim][dim] = {};        ///< -sum V_b (x_a - x_b)_i grad_j W, same material
-  double divergence = 0;               ///< sum V_b (v_b - v_a) . grad W, all neighbours
+  /// the same over every neighbour: ~ I where other materials fill the support, = moment at a
+  /// free surface (solids only: the divergence correction)
+  double filled_moment[dim][dim] = {};
+  double divergence = 0;  ///< sum V_b (v_b - v_a) . grad W, all neighbours
   /// Laplacian of the density from the same material's neighbours (Brookshaw 1985),
   /// 2 sum V_b (rho_a - rho_b) x_ab . grad W / r^2 [kg/m^5] (solids only: density diffusion)
   double density_laplacian = 0;

@@ -1,6 +1,7 @@
 #include "sph/simulation.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -8,6 +9,24 @@
 #include "sph/parallel/domain_decomposition.hpp"
 
 namespace ringfrag::sph {
+namespace {
+
+/// The moment the divergence correction inverts: the moment over every neighbour, M_all, in a
+/// surface layer (det M_all <= 0.6; a flat face's layer ~ 0.3), the identity inside (det >=
+/// 0.9, the next layer ~ 0.93), blended linearly between. Inside, M_all differs from I only by
+/// the lattice's anisotropy (M_tt 1.01 against M_rr 0.99 in the ring), whose correction made
+/// the ring decelerate less and drift from the FE (docs/sph.md, "The end faces").
+template <int dim>
+Eigen::Matrix<double, dim, dim, Eigen::RowMajor> surface_moment(
+    const Eigen::Matrix<double, dim, dim, Eigen::RowMajor>& all) {
+  constexpr double inside = 0.9, surface = 0.6;
+  const double w = std::clamp((inside - all.determinant()) / (inside - surface), 0.0, 1.0);
+  using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
+  return (1.0 - w) * Block::Identity() + w * all;
+}
+
+}  // namespace
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -525,17 +544,22 @@ void Simulation<dim>::compute_rates() {
     // expanding products an anisotropic M amplified noise until the particles blew up (1:1
     // ring, t = 16.7 us, at the products' free front below the ring).
     const RateCorrection correction = rate_correction(strength, s.other_material_neighbours);
-    const double det = moment.determinant();
+    // The empty part of the support only: the moment over every neighbour (docs/sph.md, "The
+    // end faces").
+    const Block support = correction == RateCorrection::vacuum
+                              ? surface_moment<dim>(Eigen::Map<const Block>(&s.filled_moment[0][0]))
+                              : moment;
+    const double det = support.determinant();
     if (!strength) {
       gradient.template topLeftCorner<dim, dim>().diagonal().setConstant(s.divergence / dim);
     } else if (correction != RateCorrection::none && det > 0.2 && det < 5.0) {
-      gradient.template topLeftCorner<dim, dim>() = velocity_sum * moment.inverse();
+      gradient.template topLeftCorner<dim, dim>() = velocity_sum * support.inverse();
     } else {
       gradient.template topLeftCorner<dim, dim>() = velocity_sum;
     }
     const double rho = p_.density[a];
     p_.velocity_gradient[a] = gradient;
-    if (correction == RateCorrection::divergence) {
+    if (correction == RateCorrection::divergence || correction == RateCorrection::vacuum) {
       p_.velocity_gradient[a].template topLeftCorner<dim, dim>() =
           velocity_sum;  // rate uncorrected
     }
@@ -559,20 +583,13 @@ typename Simulation<dim>::RateCorrection Simulation<dim>::rate_correction(
     bool strength, int other_material_neighbours) const {
   if (!strength) return RateCorrection::none;
   if (settings_.gradient_correction) return RateCorrection::full;
-  if (other_material_neighbours > 0) {  // at an interface: `interface gradient correction`
-    switch (settings_.interface_gradient_correction) {
-      case InterfaceCorrection::off:
-        return RateCorrection::none;
-      case InterfaceCorrection::full:
-        return RateCorrection::full;
-      case InterfaceCorrection::divergence:
-        return RateCorrection::divergence;
-    }
+  if (other_material_neighbours > 0 &&
+      settings_.interface_gradient_correction != InterfaceCorrection::off) {
+    return settings_.interface_gradient_correction == InterfaceCorrection::full
+               ? RateCorrection::full
+               : RateCorrection::divergence;
   }
-  // Inside and at free surfaces. Not at the interface: there the corrected divergence of the
-  // bore pushed the 1:1 ring 2.7 % faster by 30 us and failed its top corner, under the
-  // products, from 11 us (docs/sph.md, "The end faces").
-  return settings_.divergence_correction ? RateCorrection::divergence : RateCorrection::none;
+  return settings_.divergence_correction ? RateCorrection::vacuum : RateCorrection::none;
 }
 
 template <int dim>

@@ -118,12 +118,13 @@ struct SimulationSettings {
   /// gradient_correction is off: `full` (strain rate and continuity) or `divergence` (the
   /// continuity equation only; the strain rate stays uncorrected). docs/sph.md, "The dust".
   InterfaceCorrection interface_gradient_correction = InterfaceCorrection::off;
-  /// With gradient_correction off: the continuity equation of every strength particle without
-  /// another material's neighbours (inside, at free surfaces) takes the corrected divergence
-  /// tr(L M^-1), exact for a linear velocity field at a free surface too, while the deviatoric
-  /// strain rate stays Eq. 1's. Uncorrected, a particle whose kernel is cut by a face (M_nn ~
-  /// 0.5 against ~ 0.8 along it) reads an isochoric flow as a dilatation and goes into
-  /// hydrostatic tension (docs/sph.md, "The end faces").
+  /// With gradient_correction off: the continuity equation of every strength particle takes
+  /// the divergence corrected for the empty part of its support, tr(L M_all^-1) with M_all
+  /// the moment over every neighbour (exact for a linear velocity field at a free surface,
+  /// Eq. 1's where another material fills the support, between the two where it does in
+  /// part), while the deviatoric strain rate stays Eq. 1's. Uncorrected, a particle whose
+  /// kernel is cut by a face (M_nn ~ 0.5 against ~ 0.8 along it) reads an isochoric flow as a
+  /// dilatation and goes into hydrostatic tension (docs/sph.md, "The end faces").
   bool divergence_correction = false;
   /// Verlet skin of the neighbour candidates, as a fraction of the largest kernel support: the
   /// candidate lists (and ghosts) are rebuilt only when a particle has moved (plus grown its h)
@@ -343,9 +344,11 @@ class Simulation {
   std::vector<double> other_power_;
   void compute_summation_density();
   /// delta h c lap(rho) of particle a's material (0 where its density diffusion is off)
-  /// How a particle's velocity gradient is corrected for a truncated support (M^-1): not at
-  /// all, fully (strain rate and continuity) or in the continuity equation's divergence only.
-  enum class RateCorrection { none, full, divergence };
+  /// How a particle's velocity gradient is corrected for a truncated support: not at all,
+  /// fully (strain rate and continuity, M^-1), in the continuity equation's divergence only
+  /// (M^-1), or there for the support's empty part only (the moment over every neighbour,
+  /// `divergence correction`).
+  enum class RateCorrection { none, full, divergence, vacuum };
   RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
   double density_diffusion(std::size_t a, double density_laplacian) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it

@@ -408,5 +408,23 @@ TEST(PairSums, DensityLaplacianIgnoresTheOtherMaterial) {
   EXPECT_EQ(s.density_laplacian, 0.0);
 }
 
+TEST(PairSums, FilledMomentCountsEveryNeighbourAndTheOwnMomentTheMaterialsOwn) {
+  // The divergence correction inverts the moment over every neighbour: at an interface the
+  // other material fills the support, so it is ~ I as inside (the lattice's second moment of
+  // the cubic spline, 0.98 at h = 1.2 dx), while the own material's moment is cut across it.
+  Cloud c =
+      regular_lattice(7, [](const Eigen::Vector3d& x) { return x[0] < 3e-3 ? 7800.0 : 1700.0; });
+  for (std::size_t a = 0; a < c.size(); ++a) c.material[a] = c.x(a)[0] < 3e-3 ? 0 : 1;
+  const PairInputs<3> in = c.inputs();
+  const std::size_t a = 2 * 49 + 3 * 7 + 3;  // the steel's last layer before the products
+  const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+  const Eigen::Matrix3d own = Eigen::Matrix3d::Map(&s.moment[0][0]).transpose();
+  const Eigen::Matrix3d all = Eigen::Matrix3d::Map(&s.filled_moment[0][0]).transpose();
+  EXPECT_NEAR(all(0, 0), 0.98, 0.02);
+  EXPECT_LT((all - all(0, 0) * Eigen::Matrix3d::Identity()).norm(), 0.03);
+  EXPECT_LT(own(0, 0), 0.75);             // cut normal to the interface
+  EXPECT_GT(own(1, 1), own(0, 0) + 0.1);  // less cut along it
+}
+
 }  // namespace
 }  // namespace ringfrag::sph
