@@ -593,6 +593,12 @@ typename Simulation<dim>::RateCorrection Simulation<dim>::rate_correction(
 }
 
 template <int dim>
+double Simulation<dim>::smoothing_factor_of(int material) const {
+  const double own = numerics_[material].smoothing_factor;
+  return own > 0 ? own : settings_.smoothing_factor;
+}
+
+template <int dim>
 double Simulation<dim>::density_diffusion(std::size_t a, double density_laplacian) const {
   // Molteni & Colagrossi 2009: delta h c lap(rho), a diffusion of coefficient delta h c that
   // damps the layer-to-layer density mode the symmetric momentum equation cannot see (an
@@ -660,8 +666,9 @@ void Simulation<dim>::update_materials(double dt) {
       }
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
-        const double h0 = settings_.smoothing_factor * settings_.particle_spacing;
-        const double h = settings_.smoothing_factor * spacing_of<dim>(p_.mass[a] / p_.density[a]);
+        const double factor = smoothing_factor_of(p_.material[a]);
+        const double h0 = factor * settings_.particle_spacing;
+        const double h = factor * spacing_of<dim>(p_.mass[a] / p_.density[a]);
         p_.smoothing_length[a] = std::clamp(h, 0.5 * h0, settings_.max_smoothing_growth * h0);
       }
       DeformationStep step;

@@ -56,6 +56,9 @@ struct MaterialNumerics {
   /// delta of Molteni & Colagrossi 2009's density diffusion, d rho/dt += delta h c lap(rho)
   /// over the material's own particles (0: off; updated-Lagrangian strength materials) [-]
   double density_diffusion = 0.0;
+  /// h / (m / rho)^(1/dim) of this material's particles; 0: the case's `smoothing length
+  /// factor` (SimulationSettings::smoothing_factor) [-]
+  double smoothing_factor = 0.0;
   /// Total-Lagrangian bonds for this (strength) material instead of Eq. 1's pairs between its
   /// particles (sph/total_lagrangian.hpp)
   bool total_lagrangian = false;
@@ -351,6 +354,8 @@ class Simulation {
   enum class RateCorrection { none, full, divergence, vacuum };
   RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
   double density_diffusion(std::size_t a, double density_laplacian) const;
+  /// h / (m / rho)^(1/dim) of a material's particles (MaterialNumerics::smoothing_factor).
+  double smoothing_factor_of(int material) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise
   double interface_power(std::size_t a, double other_power);

@@ -68,6 +68,13 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
   // material's particles, against the layer-to-layer density mode of the rings' walls; off by
   // default (it damps elastic waves), 0.1 in the ring scenes (docs/sph.md, "Density
   // diffusion"). The bonds integrate their own density.
+  // A material's own h / dx (0: the case's `smoothing length factor`): docs/fem_replay_check.md,
+  // the steel's kernel length against the FE
+  entry.numerics.smoothing_factor =
+      sph.get({"smoothing length factor", 0.0, 0, 3, "-", "h / (m/rho)^(1/dim); 0: the case's"});
+  if (entry.numerics.smoothing_factor > 0 && entry.numerics.smoothing_factor < 0.5) {
+    throw InputError(sph.path("smoothing length factor") + " must be 0 (the case's) or 0.5-3");
+  }
   entry.numerics.density_diffusion =
       sph.get({"density diffusion", 0.0, 0, 1, "-", "delta of Molteni & Colagrossi 2009"});
   if (entry.numerics.density_diffusion > 0 && (!strength || entry.numerics.total_lagrangian)) {

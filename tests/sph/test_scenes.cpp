@@ -77,6 +77,23 @@ TEST(RingLayouts, SmoothingLengthFollowsEachParticlesVolume) {
   }
 }
 
+TEST(RingLayouts, AMaterialsOwnSmoothingLengthFactorSetsItsParticlesH) {
+  // `steel/sph/smoothing length factor = 1.5`: h = 1.5 V^(1/3) for the ring, the case's 1.2 for
+  // the charge; a factor below 0.5 (other than 0, the case's) is refused.
+  const Scene<3> s = scene3("ring", 1.5e-3,
+                            "subsection steel\nsubsection sph\nset smoothing length factor = "
+                            "1.5\nend\nend\n");
+  const Particles<3>& p = s.particles;
+  for (std::size_t a = 0; a < p.n_real; ++a) {
+    const double factor = p.role[a] == Role::ring ? 1.5 : 1.2;
+    EXPECT_NEAR(p.smoothing_length[a], factor * std::cbrt(p.mass[a] / p.density[a]), 1e-15);
+  }
+  EXPECT_THROW(scene3("ring", 1.5e-3,
+                      "subsection steel\nsubsection sph\nset smoothing length factor = "
+                      "0.3\nend\nend\n"),
+               InputError);
+}
+
 /// Fraction of the steel particles whose image under `map` (a symmetry of the cubic lattice
 /// about the axis) lies within 1 % of dx of a steel particle.
 double symmetric_fraction(const Particles<3>& p, double dx,
