@@ -36,10 +36,11 @@ struct FragmentList {
   double ring_mass = 0;
 };
 
-/// Fragments of the current state; `search` must hold the lists of the current positions.
-/// `cracks`: the failed particles that cut bonds (sph/crack_surface.hpp), none if null.
 template <int dim>
 class CrackSurface;
+
+/// Fragments of the current state; `search` must hold the lists of the current positions.
+/// `cracks`: the failed particles that cut bonds (sph/crack_surface.hpp), none if null.
 template <int dim>
 FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<dim>& search,
                                  std::size_t min_particles = 2,

@@ -77,8 +77,8 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   double max_mu = 0;
   double flagged = 0, other_material = 0;
 #pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
-                               filled[:dim * dim], divergence, heating, other_work, flagged, other_material,      \
-                               laplacian) reduction(max : max_mu)
+                               filled[:dim * dim], divergence, heating, other_work, flagged,     \
+                               other_material, laplacian) reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     double x_ab[dim], dv[dim], grad[dim];

@@ -25,10 +25,6 @@ Eigen::Matrix<double, dim, dim, Eigen::RowMajor> surface_moment(
   return (1.0 - w) * Block::Identity() + w * all;
 }
 
-}  // namespace
-
-namespace {
-
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -94,18 +90,21 @@ Simulation<dim>::Simulation(Particles<dim> particles,
     }
     has_bonds_ = true;
   }
+  for (const MaterialNumerics& n : numerics_) {
+    crack_cut_radius_.push_back(n.crack_cut_radius);
+    has_cuts_ = has_cuts_ || n.crack_cut_radius > 0;
+  }
 }
 
 template <int dim>
 void Simulation<dim>::distribute(DomainDecomposition<dim>* decomposition) {
-  const bool cuts = std::any_of(numerics_.begin(), numerics_.end(),
-                                [](const MaterialNumerics& n) { return n.crack_cut_radius > 0; });
-  if (decomposition && decomposition->ranks().distributed() && cuts) {
+  const bool distributed = decomposition && decomposition->ranks().distributed();
+  if (distributed && has_cuts_) {
     throw std::invalid_argument(
         "Simulation: `crack cut radius` > 0 runs on one MPI rank only (the crack surface is not "
         "yet exchanged between ranks; docs/sph.md \"Total-Lagrangian steel\")");
   }
-  if (decomposition && decomposition->ranks().distributed() && !boundaries_.periodic.empty()) {
+  if (distributed && !boundaries_.periodic.empty()) {
     throw std::invalid_argument(
         "Simulation: periodic boundaries are not supported on more than one MPI rank (no scene "
         "uses them; run this case on one rank)");
@@ -148,10 +147,7 @@ void Simulation<dim>::flag_bonded() {
 template <int dim>
 void Simulation<dim>::build_bonds() {
   if (!has_bonds_) return;
-  if (crack_cut_radius_.empty()) {
-    for (const MaterialNumerics& n : numerics_) crack_cut_radius_.push_back(n.crack_cut_radius);
-  }
-  cracks_.rebuild(p_, crack_cut_radius_);
+  if (has_cuts_) cracks_.rebuild(p_, crack_cut_radius_);
   bonds_.build(p_, search_, pair_gradient_.data(), first_boundary_ghost(), kernel_, &cracks_);
 }
 
@@ -593,12 +589,6 @@ typename Simulation<dim>::RateCorrection Simulation<dim>::rate_correction(
 }
 
 template <int dim>
-double Simulation<dim>::smoothing_factor_of(int material) const {
-  const double own = numerics_[material].smoothing_factor;
-  return own > 0 ? own : settings_.smoothing_factor;
-}
-
-template <int dim>
 double Simulation<dim>::density_diffusion(std::size_t a, double density_laplacian) const {
   // Molteni & Colagrossi 2009: delta h c lap(rho), a diffusion of coefficient delta h c that
   // damps the layer-to-layer density mode the symmetric momentum equation cannot see (an
@@ -666,7 +656,7 @@ void Simulation<dim>::update_materials(double dt) {
       }
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
-        const double factor = smoothing_factor_of(p_.material[a]);
+        const double factor = smoothing_factor_of(numerics_[p_.material[a]], settings_);
         const double h0 = factor * settings_.particle_spacing;
         const double h = factor * spacing_of<dim>(p_.mass[a] / p_.density[a]);
         p_.smoothing_length[a] = std::clamp(h, 0.5 * h0, settings_.max_smoothing_growth * h0);

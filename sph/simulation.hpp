@@ -121,11 +121,12 @@ struct SimulationSettings {
   /// gradient_correction is off: `full` (strain rate and continuity) or `divergence` (the
   /// continuity equation only; the strain rate stays uncorrected). docs/sph.md, "The dust".
   InterfaceCorrection interface_gradient_correction = InterfaceCorrection::off;
-  /// With gradient_correction off: the continuity equation of every strength particle takes
-  /// the divergence corrected for the empty part of its support, tr(L M_all^-1) with M_all
-  /// the moment over every neighbour (exact for a linear velocity field at a free surface,
-  /// Eq. 1's where another material fills the support, between the two where it does in
-  /// part), while the deviatoric strain rate stays Eq. 1's. Uncorrected, a particle whose
+  /// With gradient_correction off: the continuity equation of a strength particle in a surface
+  /// layer takes the divergence corrected for the empty part of its support, tr(L M_all^-1)
+  /// with M_all the moment over every neighbour (exact for a linear velocity field at a free
+  /// surface, Eq. 1's where another material fills the support, between the two where it does
+  /// in part; blended to Eq. 1's inside, `surface_moment` in simulation.cpp), while the
+  /// deviatoric strain rate stays Eq. 1's. Uncorrected, a particle whose
   /// kernel is cut by a face (M_nn ~ 0.5 against ~ 0.8 along it) reads an isochoric flow as a
   /// dilatation and goes into hydrostatic tension (docs/sph.md, "The end faces").
   bool divergence_correction = false;
@@ -151,6 +152,12 @@ struct SimulationSettings {
   /// strength material's full stress (docs/sph.md, "The gas").
   bool interface_pressure_contact = false;
 };
+
+/// h / (m / rho)^(1/dim) of a material's particles: its own factor, or the case's.
+inline double smoothing_factor_of(const MaterialNumerics& numerics,
+                                  const SimulationSettings& settings) {
+  return numerics.smoothing_factor > 0 ? numerics.smoothing_factor : settings.smoothing_factor;
+}
 
 /// Where the time step came from (reported in the progress output).
 struct TimeStepLimit {
@@ -347,15 +354,13 @@ class Simulation {
   std::vector<double> other_power_;
   void compute_summation_density();
   /// delta h c lap(rho) of particle a's material (0 where its density diffusion is off)
+  double density_diffusion(std::size_t a, double density_laplacian) const;
   /// How a particle's velocity gradient is corrected for a truncated support: not at all,
   /// fully (strain rate and continuity, M^-1), in the continuity equation's divergence only
   /// (M^-1), or there for the support's empty part only (the moment over every neighbour,
   /// `divergence correction`).
   enum class RateCorrection { none, full, divergence, vacuum };
   RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
-  double density_diffusion(std::size_t a, double density_laplacian) const;
-  /// h / (m / rho)^(1/dim) of a material's particles (MaterialNumerics::smoothing_factor).
-  double smoothing_factor_of(int material) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise
   double interface_power(std::size_t a, double other_power);
@@ -389,6 +394,7 @@ class Simulation {
   BondNetwork<dim> bonds_;
   CrackSurface<dim> cracks_;              ///< the failed particles that cut bonds
   std::vector<double> crack_cut_radius_;  ///< per material (MaterialNumerics::crack_cut_radius)
+  bool has_cuts_ = false;                 ///< some material's crack cut radius is > 0
   std::vector<std::uint8_t> torn_;        ///< per real particle: F inverted or K singular
   /// Per real particle, from the forces loop; kept to the next step's first half kick (its work)
   std::vector<Vec<dim>> hourglass_acceleration_;

@@ -64,10 +64,6 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
     throw InputError(sph.path("artificial stress") +
                      " > 0 with the total-Lagrangian formulation: its bonds need none (set 0)");
   }
-  // Density diffusion (Molteni & Colagrossi 2009) in the continuity equation of a strength
-  // material's particles, against the layer-to-layer density mode of the rings' walls; off by
-  // default (it damps elastic waves), 0.1 in the ring scenes (docs/sph.md, "Density
-  // diffusion"). The bonds integrate their own density.
   // A material's own h / dx (0: the case's `smoothing length factor`): docs/fem_replay_check.md,
   // the steel's kernel length against the FE
   entry.numerics.smoothing_factor =
@@ -75,6 +71,10 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
   if (entry.numerics.smoothing_factor > 0 && entry.numerics.smoothing_factor < 0.5) {
     throw InputError(sph.path("smoothing length factor") + " must be 0 (the case's) or 0.5-3");
   }
+  // Density diffusion (Molteni & Colagrossi 2009) in the continuity equation of a strength
+  // material's particles, against the layer-to-layer density mode of the rings' walls; off by
+  // default (it damps elastic waves), 0.1 in the ring scenes (docs/sph.md, "Density
+  // diffusion"). The bonds integrate their own density.
   entry.numerics.density_diffusion =
       sph.get({"density diffusion", 0.0, 0, 1, "-", "delta of Molteni & Colagrossi 2009"});
   if (entry.numerics.density_diffusion > 0 && (!strength || entry.numerics.total_lagrangian)) {

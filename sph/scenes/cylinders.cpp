@@ -37,9 +37,8 @@ std::vector<std::size_t> add_sites(Scene<dim>& scene, const std::vector<Site<dim
     ringfrag::MaterialState state = m.initial_state(id, x3);
     if (const ProgrammedBurn* burn = m.burn()) state.lighting_time = burn->lighting_time(x3);
     if (site.radial_layer == 0) innermost.push_back(scene.particles.size());
-    const double own = scene.numerics[index].smoothing_factor;
-    const double factor = own > 0 ? own : scene.settings.smoothing_factor;
-    const double h = factor * std::pow(site.volume, 1.0 / dim);
+    const double h = smoothing_factor_of(scene.numerics[index], scene.settings) *
+                     std::pow(site.volume, 1.0 / dim);
     scene.particles.add(site.position, Vec<dim>::Zero(), rho * site.volume, rho,
                         m.initial_specific_internal_energy(), h, index, role, id++, state);
   }
