@@ -18,7 +18,7 @@ namespace ringfrag::sph {
 
 template <int dim>
 void transfer(Archive& a, Particles<dim>& p) {
-  static_assert(sizeof(Particles<dim>) == 30 * sizeof(std::vector<double>) + sizeof(std::size_t),
+  static_assert(sizeof(Particles<dim>) == 31 * sizeof(std::vector<double>) + sizeof(std::size_t),
                 "Particles changed: update transfer(Archive&, Particles&) in sph/checkpoint.cpp");
   a.io(p.position);
   a.io(p.velocity);
@@ -50,6 +50,7 @@ void transfer(Archive& a, Particles<dim>& p) {
   a.io(p.bonded);
   a.io(p.deformation_gradient);
   a.io(p.bond_stress);
+  a.io(p.kernel_correction);
   std::uint64_t n_real = p.n_real;
   a.io(n_real);
   p.n_real = n_real;

@@ -72,13 +72,14 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {},
-                        filled[dim * dim] = {};
+                        filled[dim * dim] = {}, own_weighted[dim * dim] = {};
   double divergence = 0, heating = 0, other_work = 0, laplacian = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
 #pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
-                               filled[:dim * dim], divergence, heating, other_work, flagged,     \
-                               other_material, laplacian) reduction(max : max_mu)
+                               filled[:dim * dim], own_weighted[:dim * dim], divergence, heating, \
+                               other_work, flagged, other_material, laplacian)                    \
+    reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     double x_ab[dim], dv[dim], grad[dim];
@@ -103,6 +104,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     divergence += vb * dv_grad;
     if constexpr (solid) {
       const double same = material_of[b] == material ? vb : 0.0;  // V_b or 0, no branch
+      const double own_weight = material_of[b] == material ? weight : 0.0;
       other_material += material_of[b] == material ? 0.0 : 1.0;
       laplacian += same * (centre.rho - density[b]) * gradient_factor[k];
       for (int i = 0; i < dim; ++i)
@@ -110,6 +112,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
           velocity_sum[i * dim + j] += dv[i] * (same * grad[j]);
           moment[i * dim + j] -= x_ab[i] * (same * grad[j]);
           filled[i * dim + j] -= x_ab[i] * (vb * grad[j]);
+          own_weighted[i * dim + j] += own_weight * dv[i] * grad[j];
         }
     }
     const double mu =
@@ -127,6 +130,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       s.velocity_sum[i][j] = velocity_sum[i * dim + j];
       s.moment[i][j] = moment[i * dim + j];
       s.filled_moment[i][j] = filled[i * dim + j];
+      s.own_weighted[i][j] = own_weighted[i * dim + j];
     }
   s.divergence = divergence;
   s.density_laplacian = 2.0 * laplacian;
@@ -138,8 +142,10 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   return s;
 }
 
-/// force_sums with the pair form across an interface fixed at compile time.
-template <int dim, bool volume_form, bool contact>
+/// force_sums with the pair form across an interface fixed at compile time; `corrected`: the
+/// pairs of a's own material read the corrected stress (the momentum correction), and
+/// mass_gradient holds the own material's share, other_mass_gradient the others'.
+template <int dim, bool volume_form, bool contact, bool corrected>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
@@ -151,6 +157,7 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
                *sound_speed = in.sound_speed, *alpha = in.viscosity_linear,
                *beta = in.viscosity_quadratic, *distance2 = in.distance2,
                *gradient_factor = in.gradient_factor, *stress_over_rho2 = in.stress_over_rho2;
+  const double* corrected_stress = in.corrected_stress_over_rho2;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   double mass_gradient[dim] = {}, acceleration[dim] = {}, other_gradient[dim] = {};
@@ -181,14 +188,21 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
       weight_b = 1.0 / ratio;
     }
     // 1 within the material; 0 across an interface that exchanges only pressure
-    const double same = contact && material_of[b] != material ? 0.0 : 1.0;
+    const double own = material_of[b] == material ? 1.0 : 0.0;
+    const double same = contact ? own : 1.0;
     const double contact_b = contact ? (1.0 - same) * contact_pressure[b] : 0.0;
+    const double* corrected_b = stress_b;
+    if constexpr (corrected) corrected_b = corrected_stress + 9 * static_cast<std::size_t>(b);
     for (int i = 0; i < dim; ++i) {
       double pair = -(pi_ab + weight_b * contact_b) * grad[i];
-      for (int j = 0; j < dim; ++j) pair += same * weight_b * stress_b[i + 3 * j] * grad[j];
+      for (int j = 0; j < dim; ++j) {
+        double stress = stress_b[i + 3 * j];
+        if constexpr (corrected) stress += own * (corrected_b[i + 3 * j] - stress);
+        pair += same * weight_b * stress * grad[j];
+      }
       acceleration[i] += pair;
-      mass_gradient[i] += same * weight_a * grad[i];
-      if constexpr (contact) other_gradient[i] += (1.0 - same) * weight_a * grad[i];
+      mass_gradient[i] += (corrected ? own : same) * weight_a * grad[i];
+      if constexpr (contact || corrected) other_gradient[i] += (1.0 - own) * weight_a * grad[i];
     }
     flagged += flag[b];
   }
@@ -216,16 +230,32 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
                                   : rate_sums<dim, solid, false, false>(in, a, begin, end);
 }
 
+namespace pair_detail {
+
+/// force_sums of the case's interface form, corrected or not.
+template <int dim, bool corrected>
+ForceSums<dim> force_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                  std::size_t end) {
+  if (in.interface_pressure_contact) {
+    return in.interface_volume_form ? force_sums<dim, true, true, corrected>(in, a, begin, end)
+                                    : force_sums<dim, false, true, corrected>(in, a, begin, end);
+  }
+  return in.interface_volume_form ? force_sums<dim, true, false, corrected>(in, a, begin, end)
+                                  : force_sums<dim, false, false, corrected>(in, a, begin, end);
+}
+
+}  // namespace pair_detail
+
 template <int dim>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
-  using pair_detail::force_sums;
-  if (in.interface_pressure_contact) {
-    return in.interface_volume_form ? force_sums<dim, true, true>(in, a, begin, end)
-                                    : force_sums<dim, false, true>(in, a, begin, end);
-  }
-  return in.interface_volume_form ? force_sums<dim, true, false>(in, a, begin, end)
-                                  : force_sums<dim, false, false>(in, a, begin, end);
+  return pair_detail::force_sums_of_form<dim, false>(in, a, begin, end);
+}
+
+template <int dim>
+ForceSums<dim> corrected_force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                    std::size_t end) {
+  return pair_detail::force_sums_of_form<dim, true>(in, a, begin, end);
 }
 
 template <int dim>
@@ -398,6 +428,8 @@ ForceSums<dim> artificial_stress_acceleration(const PairInputs<dim>& in, std::si
                                                std::size_t);                                       \
   template ForceSums<dim> force_sums<dim>(const PairInputs<dim>&, std::size_t, std::size_t,        \
                                           std::size_t);                                            \
+  template ForceSums<dim> corrected_force_sums<dim>(const PairInputs<dim>&, std::size_t,           \
+                                                    std::size_t, std::size_t);                     \
   template RateSums<dim> uniform_fluid_rate_sums<dim>(const PairInputs<dim>&, std::size_t,         \
                                                       std::size_t, std::size_t);                   \
   template ForceSums<dim> uniform_fluid_force_sums<dim>(const PairInputs<dim>&, std::size_t,       \

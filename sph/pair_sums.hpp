@@ -52,6 +52,10 @@ struct PairInputs {
   /// (docs/sph.md, "The gas"); contact_pressure_over_rho2 holds max(p, 0) / rho^2
   bool interface_pressure_contact = false;
   const double* contact_pressure_over_rho2 = nullptr;
+  /// sigma L^T / rho^2 per particle (9, column-major) with L its `kernel_correction`: what a
+  /// pair of one material reads in the momentum equation with the `momentum correction`
+  /// (nullptr: off, Eq. 1's sigma / rho^2 for every pair)
+  const double* corrected_stress_over_rho2 = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
   const double* distance2;         ///< |x_a - x_b|^2 per entry
   const double* gradient_factor;   ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
@@ -60,7 +64,9 @@ struct PairInputs {
 /// The rates loop of particle a: sums that give L, d rho/dt and de/dt.
 template <int dim>
 struct RateSums {
-  double weighted[dim][dim] = {};      ///< sum m_b (v_b - v_a)_i grad_j W (energy, Eq. 1)
+  double weighted[dim][dim] = {};  ///< sum m_b (v_b - v_a)_i grad_j W (energy, Eq. 1)
+  /// the same material's share of `weighted` (solids only: the momentum correction's energy)
+  double own_weighted[dim][dim] = {};
   double velocity_sum[dim][dim] = {};  ///< sum V_b (v_b - v_a)_i grad_j W, same material
   double moment[dim][dim] = {};        ///< -sum V_b (x_a - x_b)_i grad_j W, same material
   /// the same over every neighbour: ~ I where other materials fill the support, = moment at a
@@ -101,6 +107,14 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
 template <int dim>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end);
+
+/// The same with the momentum correction (in.corrected_stress_over_rho2 set): the pairs of a's
+/// own material read sigma_b L_b^T / rho_b^2, and mass_gradient is the own material's share
+/// (a's own term is then sigma_a L_a^T / rho_a^2 mass_gradient + sigma_a / rho_a^2
+/// other_mass_gradient), other_mass_gradient the other materials'.
+template <int dim>
+ForceSums<dim> corrected_force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                    std::size_t end);
 
 /// The same sums for a fluid particle all of whose neighbours are of its own material and mass
 /// and carry no artificial stress (the bulk of the explosive products): alpha, beta and m_b are

@@ -73,6 +73,10 @@ struct Particles {
   /// P K^-T: the first Piola-Kirchhoff stress J sigma F^-T times the inverse transpose of the
   /// bonds' kernel-gradient correction, what the bond forces read of each end [Pa]
   std::vector<Tensor3> bond_stress;
+  /// L = M^-1 of the `momentum correction`: the inverse kernel moment over every neighbour in a
+  /// free-surface layer (identity inside, where other materials fill the support, and without
+  /// the option); the momentum equation's pairs of one material read grad W as L^T grad W [-]
+  std::vector<Tensor3> kernel_correction;
 
   std::size_t n_real = 0;
   std::size_t size() const { return position.size(); }
@@ -111,6 +115,7 @@ struct Particles {
     bonded.push_back(0);
     deformation_gradient.push_back(Tensor3::Identity());
     bond_stress.push_back(Tensor3::Zero());
+    kernel_correction.push_back(Tensor3::Identity());
     n_real = position.size();
   }
 
@@ -153,7 +158,7 @@ struct Particles {
     f(stress), f(artificial_stress), f(velocity_gradient), f(history), f(material), f(role);
     f(id), f(active), f(fixed), f(ghost_source), f(surface_area), f(surface_normal);
     f(initial_position), f(reference_volume), f(reference_smoothing_length), f(bond_reach);
-    f(bonded), f(deformation_gradient), f(bond_stress);
+    f(bonded), f(deformation_gradient), f(bond_stress), f(kernel_correction);
   }
 
   /// How far the neighbour search reaches for particle i: h, or further for a stretched bond.
@@ -191,6 +196,7 @@ struct Particles {
     bonded[to] = other.bonded[from];
     deformation_gradient[to] = other.deformation_gradient[from];
     bond_stress[to] = other.bond_stress[from];
+    kernel_correction[to] = other.kernel_correction[from];
   }
 };
 

@@ -7,23 +7,10 @@
 #include <sstream>
 
 #include "sph/parallel/domain_decomposition.hpp"
+#include "sph/surface_correction.hpp"
 
 namespace ringfrag::sph {
 namespace {
-
-/// The moment the divergence correction inverts: the moment over every neighbour, M_all, in a
-/// surface layer (det M_all <= 0.6; a flat face's layer ~ 0.3), the identity inside (det >=
-/// 0.9, the next layer ~ 0.93), blended linearly between. Inside, M_all differs from I only by
-/// the lattice's anisotropy (M_tt 1.01 against M_rr 0.99 in the ring), whose correction made
-/// the ring decelerate less and drift from the FE (docs/sph.md, "The end faces").
-template <int dim>
-Eigen::Matrix<double, dim, dim, Eigen::RowMajor> surface_moment(
-    const Eigen::Matrix<double, dim, dim, Eigen::RowMajor>& all) {
-  constexpr double inside = 0.9, surface = 0.6;
-  const double w = std::clamp((inside - all.determinant()) / (inside - surface), 0.0, 1.0);
-  using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
-  return (1.0 - w) * Block::Identity() + w * all;
-}
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
@@ -420,6 +407,7 @@ void Simulation<dim>::refresh_ghosts(GhostUpdate changed) {
     p_.velocity[g] = apply<dim>(q, p_.velocity[s]);
     p_.stress[g] = q * p_.stress[s] * q.transpose();
     p_.artificial_stress[g] = q * p_.artificial_stress[s] * q.transpose();
+    p_.kernel_correction[g] = q * p_.kernel_correction[s] * q.transpose();
     p_.surface_area[g] = 0;
   }
 }
@@ -488,6 +476,9 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
   in.interface_volume_form = settings_.interface_volume_form;
   in.interface_pressure_contact = settings_.interface_pressure_contact;
   in.contact_pressure_over_rho2 = contact_pressure_over_rho2_.data();
+  if (settings_.momentum_correction && !corrected_stress_over_rho2_.empty()) {
+    in.corrected_stress_over_rho2 = corrected_stress_over_rho2_.data()->data();
+  }
   in.neighbour = search_.neighbour_data();
   in.distance2 = search_.distance2_data();
   in.gradient_factor = pair_gradient_.data();
@@ -568,10 +559,25 @@ void Simulation<dim>::compute_rates() {
     p_.density_rate[a] = -rho * gradient.trace() + density_diffusion(a, s.density_laplacian);
     stress_power_[a].setZero();
     stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
+    if (settings_.momentum_correction && strength) correct_momentum(a, s);
     p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating +
                         interface_power(a, s.other_work / (rho * rho));
     max_mu_[a] = s.max_mu;
   }
+}
+
+template <int dim>
+void Simulation<dim>::correct_momentum(std::size_t a, const RateSums<dim>& s) {
+  using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
+  const Tensor3 correction =
+      momentum_correction<dim>(Block(Eigen::Map<const Block>(&s.filled_moment[0][0])));
+  p_.kernel_correction[a] = correction;
+  // The energy equation of the corrected momentum equation (total energy conserved): the own
+  // material's share of the stress power read with L, sum m_b (v_b - v_a) (x) L^T grad W.
+  const Block own = Eigen::Map<const Block>(&s.own_weighted[0][0]);
+  const double rho = p_.density[a];
+  stress_power_[a].template topLeftCorner<dim, dim>() +=
+      (own * correction.template topLeftCorner<dim, dim>() - own) / (rho * rho);
 }
 
 template <int dim>
@@ -771,6 +777,13 @@ void Simulation<dim>::compute_forces() {
       contact_pressure_over_rho2_[b] = contact_pressure(p_.stress[b]) * inverse_rho2;
     }
   }
+  if (settings_.momentum_correction) {
+    corrected_stress_over_rho2_.resize(p_.size());
+#pragma omp parallel for
+    for (std::size_t b = 0; b < p_.size(); ++b) {
+      corrected_stress_over_rho2_[b] = stress_over_rho2_[b] * p_.kernel_correction[b].transpose();
+    }
+  }
   flag_artificial_stress();
   refresh_viscosity_coefficients();
   const PairInputs<dim> in = pair_inputs();
@@ -798,17 +811,28 @@ Vec<dim> Simulation<dim>::pair_acceleration(const PairInputs<dim>& in, std::size
                                             std::size_t begin, std::size_t end,
                                             bool uniform_fluid) const {
   // sum_b m_b (S_a + S_b) grad = S_a sum_b m_b grad + sum_b m_b S_b grad
+  const bool corrected = in.corrected_stress_over_rho2 != nullptr && !uniform_fluid &&
+                         materials_[p_.material[a]]->hardening() != nullptr;
   const ForceSums<dim> s = uniform_fluid ? uniform_fluid_force_sums<dim>(in, a, begin, end)
+                           : corrected   ? corrected_force_sums<dim>(in, a, begin, end)
                                          : force_sums<dim>(in, a, begin, end);
   const Vec<dim> mass_gradient = Eigen::Map<const Vec<dim>>(s.mass_gradient);
+  const Vec<dim> other_mass_gradient = Eigen::Map<const Vec<dim>>(s.other_mass_gradient);
   Vec<dim> acc = Eigen::Map<const Vec<dim>>(s.acceleration);
   if (has_artificial_stress_[a] != 0 || s.artificial_stress_neighbours > 0) {
     acc += Eigen::Map<const Vec<dim>>(
         artificial_stress_acceleration<dim>(in, a, begin, end).acceleration);
   }
-  acc += apply<dim>(stress_over_rho2_[a], mass_gradient);
+  if (corrected) {  // S_a L_a^T over the own material, S_a over the others
+    acc += apply<dim>(corrected_stress_over_rho2_[a], mass_gradient);
+    if (!settings_.interface_pressure_contact) {
+      acc += apply<dim>(stress_over_rho2_[a], other_mass_gradient);
+    }
+  } else {
+    acc += apply<dim>(stress_over_rho2_[a], mass_gradient);
+  }
   if (settings_.interface_pressure_contact) {  // -max(p_a, 0) I / rho_a^2 across an interface
-    acc -= contact_pressure_over_rho2_[a] * Eigen::Map<const Vec<dim>>(s.other_mass_gradient);
+    acc -= contact_pressure_over_rho2_[a] * other_mass_gradient;
   }
   return acc;
 }

@@ -20,7 +20,9 @@
 //   de_a/dt = (sigma_a / rho_a^2) : sum_b m_b (v_b - v_a) (x) grad_a W_ab
 //             + 1/2 sum_b m_b Pi_ab (v_a - v_b) . grad_a W_ab
 //             - 1/2 sum_b m_b f_ab^n (R_a + R_b) : (v_a - v_b) (x) grad_a W_ab
-// which conserves total energy with the momentum equation. Particle sums are gathered per
+// which conserves total energy with the momentum equation. With `momentum correction` the pairs
+// of one strength material read S L^T in place of S = sigma / rho^2, in both equations
+// (SimulationSettings::momentum_correction). Particle sums are gathered per
 // particle in a fixed neighbour order, so results do not depend on the number of threads.
 #pragma once
 #include <array>
@@ -130,6 +132,13 @@ struct SimulationSettings {
   /// kernel is cut by a face (M_nn ~ 0.5 against ~ 0.8 along it) reads an isochoric flow as a
   /// dilatation and goes into hydrostatic tension (docs/sph.md, "The end faces").
   bool divergence_correction = false;
+  /// The momentum (and energy) equation of a strength material's pairs of its own material in
+  /// the corrected form of Bonet & Lok 1999, m_b (sigma_a L_a^T / rho_a^2 + sigma_b L_b^T /
+  /// rho_b^2) grad W, L = M^-1 of the same surface-layer moment as the divergence correction
+  /// (identity inside and where the products fill the support; pairs across materials keep Eq.
+  /// 1's). Still antisymmetric per pair: momentum is conserved. Eq. 1's sums at a free face
+  /// carry only M_tt of the hoop stress' curvature force (docs/sph.md, "The hoop force").
+  bool momentum_correction = false;
   /// Verlet skin of the neighbour candidates, as a fraction of the largest kernel support: the
   /// candidate lists (and ghosts) are rebuilt only when a particle has moved (plus grown its h)
   /// by more than half the skin; 0 rebuilds every step. The neighbours are the same either way.
@@ -360,6 +369,9 @@ class Simulation {
   /// (M^-1), or there for the support's empty part only (the moment over every neighbour,
   /// `divergence correction`).
   enum class RateCorrection { none, full, divergence, vacuum };
+  /// The momentum correction of particle a after its rates loop: its kernel_correction L, and
+  /// the own material's share of its stress power read with L (settings_.momentum_correction)
+  void correct_momentum(std::size_t a, const RateSums<dim>& s);
   RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise
@@ -372,6 +384,9 @@ class Simulation {
   std::vector<double> pair_gradient_;
   std::vector<double> volume_;             ///< m / rho per particle at the start of the rates loop
   std::vector<Tensor3> stress_over_rho2_;  ///< sigma / rho^2 per particle (forces loop)
+  /// sigma L^T / rho^2 per particle with L its kernel_correction (forces loop, momentum
+  /// correction only)
+  std::vector<Tensor3> corrected_stress_over_rho2_;
   std::vector<double> has_artificial_stress_;  ///< 1 where R != 0, else 0 (pair loops)
   std::vector<double> pressure_over_rho2_;     ///< p / rho^2 per particle (forces loop)
   /// Per real particle: a fluid without artificial stress whose neighbour candidates are all

@@ -32,6 +32,7 @@ void for_each_ghost_field(Particles<dim>& p, GhostUpdate changed, F&& f) {
   if (changed != GhostUpdate::kinematics) {
     f(p.density), f(p.smoothing_length), f(p.sound_speed), f(p.stress), f(p.artificial_stress);
     f(p.bond_reach), f(p.bonded), f(p.deformation_gradient), f(p.bond_stress);
+    f(p.kernel_correction);
   }
 }
 

@@ -154,6 +154,7 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
   s.interface_gradient_correction = static_cast<InterfaceCorrection>(
       select_by_name("interface gradient correction", interface, {"off", "full", "divergence"}));
   s.divergence_correction = parameters.get_bool("divergence correction", false);
+  s.momentum_correction = parameters.get_bool("momentum correction", false);
   s.neighbour_skin = parameters.get_double_in("neighbour skin", 0.15, 0.0, 1.0);
   s.artificial_stress_across_materials =
       parameters.get_bool("artificial stress across materials", true);

@@ -11,6 +11,7 @@
 
 #include "sph/kernel.hpp"
 #include "sph/pair_sums.hpp"
+#include "sph/surface_correction.hpp"
 
 namespace ringfrag::sph {
 namespace {
@@ -424,6 +425,87 @@ TEST(PairSums, FilledMomentCountsEveryNeighbourAndTheOwnMomentTheMaterialsOwn) {
   EXPECT_LT((all - all(0, 0) * Eigen::Matrix3d::Identity()).norm(), 0.03);
   EXPECT_LT(own(0, 0), 0.75);             // cut normal to the interface
   EXPECT_GT(own(1, 1), own(0, 0) + 0.1);  // less cut along it
+}
+
+/// A ring of particles in hoop tension sigma e_t (x) e_t, at rest: inner radius 10 dx, `layers`
+/// rings of particles across the wall and along the axis, equal-angle particles on each circle
+/// at about dx apart, m = rho V with V the circle's volume over its particles; v = v_r e_r.
+Cloud hoop_ring(int layers, double hoop_stress, double radial_speed) {
+  Cloud c;
+  const double dx = 1e-3, rho = 7800;
+  for (int i = 0; i < layers; ++i) {
+    const double r = (10.5 + i) * dx;
+    const int n = static_cast<int>(std::lround(2 * M_PI * r / dx));
+    for (int k = 0; k < layers; ++k)
+      for (int j = 0; j < n; ++j) {
+        const double t = 2 * M_PI * (j + 0.5 * (k % 2)) / n;
+        const Eigen::Vector3d e_r(std::cos(t), std::sin(t), 0);
+        const double volume = 2 * M_PI * r * dx * dx / n;
+        c.add(Eigen::Vector3d(r * e_r[0], r * e_r[1], (k + 0.5) * dx), radial_speed * e_r,
+              rho * volume, rho, 1.2 * dx, 0.0);
+        const Eigen::Vector3d e_t(-e_r[1], e_r[0], 0);
+        Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * (c.size() - 1)]) =
+            hoop_stress / (rho * rho) * e_t * e_t.transpose();
+      }
+  }
+  c.find_neighbours();
+  c.artificial_stress.assign(9 * c.size(), 0.0);
+  return c;
+}
+
+TEST(PairSums, TheMomentumCorrectionCarriesAFreeRingsWholeHoopForce) {
+  // A ring in hoop tension s is pulled in by its curvature: the radial force on it is
+  // -int s / r dV (integrate div sigma . e_r by parts: grad e_r = e_t (x) e_t / r, and the
+  // faces are free). Eq. 1's sums carry this force through the kernel moment along the hoop,
+  // M_tt, which the faces cut (~ 0.8 in a face layer, docs/sph.md "The hoop force"): a wall of
+  // 4 x 4 particles has 12 of its 16 in a face layer (4 in two), so it carries ~ 0.85 of the
+  // force (0.81 measured: the corners lose more). The
+  // corrected form m_b (S_a L_a^T + S_b L_b^T) grad W with L = M^-1 (`momentum_correction`, the
+  // edges included) carries all of it, still
+  // conserves momentum (the pair term is antisymmetric), and its energy equation, S_a : sum
+  // m_b (v_b - v_a) (x) L_a^T grad W (the own-material `own_weighted` read with L), returns the
+  // forces' power exactly.
+  const double hoop_stress = 1e9, radial_speed = 300;  // [Pa], [m/s]
+  Cloud c = hoop_ring(4, hoop_stress, radial_speed);
+  const std::size_t n = c.size();
+  std::vector<double> corrected(9 * n);
+  std::vector<Eigen::Matrix3d> correction(n);
+  PairInputs<3> in = c.inputs();
+  for (std::size_t a = 0; a < n; ++a) {
+    const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    correction[a] = momentum_correction<3>(
+        MomentBlock<3>(Eigen::Map<const MomentBlock<3>>(&s.filled_moment[0][0])));
+    Eigen::Matrix3d::Map(&corrected[9 * a]) =
+        Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * a]) * correction[a].transpose();
+  }
+  in.corrected_stress_over_rho2 = corrected.data();
+  double exact = 0, plain = 0, with_correction = 0, power = 0, stress_power = 0, scale = 0;
+  Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
+  for (std::size_t a = 0; a < n; ++a) {
+    const Eigen::Vector3d x = c.x(a), e_r = Eigen::Vector3d(x[0], x[1], 0).normalized();
+    const Eigen::Matrix3d stress = Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * a]);
+    exact -= c.volume[a] * hoop_stress / x.head<2>().norm();
+    const ForceSums<3> s = force_sums<3>(in, a, c.begin[a], c.end[a]);
+    plain += c.mass[a] * e_r.dot(Eigen::Vector3d::Map(s.acceleration) +
+                                 stress * Eigen::Vector3d::Map(s.mass_gradient));
+    const ForceSums<3> t = corrected_force_sums<3>(in, a, c.begin[a], c.end[a]);
+    const Eigen::Vector3d acc =
+        Eigen::Vector3d::Map(t.acceleration) +
+        Eigen::Matrix3d::Map(&corrected[9 * a]) * Eigen::Vector3d::Map(t.mass_gradient);
+    with_correction += c.mass[a] * e_r.dot(acc);
+    momentum_rate += c.mass[a] * acc;
+    scale += c.mass[a] * acc.norm();
+    power += c.mass[a] * acc.dot(Eigen::Vector3d::Map(&c.velocity[3 * a]));
+    const RateSums<3> r = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    const Eigen::Matrix3d own = Eigen::Matrix3d::Map(&r.own_weighted[0][0]).transpose();
+    stress_power += c.mass[a] * (stress.cwiseProduct(own * correction[a])).sum();
+  }
+  EXPECT_LT(plain / exact, 0.9);
+  EXPECT_GT(plain / exact, 0.7);
+  EXPECT_NEAR(with_correction / exact, 1.0, 0.02);
+  EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
+  EXPECT_NEAR(power + stress_power, 0.0, 1e-12 * std::abs(power));
+  EXPECT_GT(std::abs(power), 0.5 * std::abs(exact) * radial_speed);
 }
 
 }  // namespace
