@@ -15,8 +15,8 @@ sums of the momentum equation carry:
   sigma' / rho^2 of the positive principal stresses, f = W(r) / W(dx));
 - the momentum correction (`momentum correction = true`): m_a m_b (S_a L_a^T + S_b L_b^T) grad W
   with L = M_s^-1, M_s the moment over every neighbour blended to I between det 0.6 and 0.9
-  (`momentum_correction` in sph/surface_correction.hpp: the identity where det < 0.05), with
-  and without the artificial stress.
+  (`momentum_correction` in sph/surface_correction.hpp: its eigenvalues raised to 0.75, the
+  identity where det < 0.05), with and without the artificial stress (then R L^T as well).
 
 RUN is an SPH ring run (snapshots/, summary.json). Intact steel particles (D < 0.999), every
 particle in the moment; cubic spline, h = 1.2 (m / rho)^(1/3) per particle (the rings'
@@ -35,6 +35,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 STEEL = 0
+SMALLEST_EIGENVALUE = 0.75  # of the corrected moment, sph/surface_correction.hpp
 
 
 def kernel(q):
@@ -87,7 +88,9 @@ def balance(d, epsilon, steel_factor):
     surface = (1 - blend) * np.eye(3) + blend * moment
     correction = np.tile(np.eye(3), (n, 1, 1))
     ok = d["steel"] & (np.linalg.det(surface) > 0.05) & (np.linalg.det(surface) < 5.0)
-    correction[ok] = np.linalg.inv(surface[ok])
+    values, vectors = np.linalg.eigh(0.5 * (surface[ok] + np.transpose(surface[ok], (0, 2, 1))))
+    values = np.maximum(values, SMALLEST_EIGENVALUE)
+    correction[ok] = np.einsum("nik,nk,njk->nij", vectors, 1.0 / values, vectors)
     same = d["steel"][b]  # steel-steel pairs carry the hoop force
     a, b, grad, r, h_ab, w = a[same], b[same], grad[same], r[same], h_ab[same], w[same]
     S = sigma / rho[:, None, None] ** 2
@@ -104,13 +107,14 @@ def balance(d, epsilon, steel_factor):
         return np.sum(m * np.einsum("ni,ni->n", force, e_r))
 
     C = np.einsum("nij,nkj->nik", S, correction)  # S L^T
+    RC = np.einsum("nij,nkj->nik", R, correction)  # R L^T
     plain, corrected = radial(S[a], S[b]), radial(C[a], C[b])
-    artificial = radial(R[a], R[b], f4)
+    artificial, corrected_artificial = radial(R[a], R[b], f4), radial(RC[a], RC[b], f4)
     r_xy = np.hypot(x[:, 0], x[:, 1])
     e_t = np.c_[-x[:, 1], x[:, 0], np.zeros(n)] / r_xy[:, None]
     hoop = np.einsum("ni,nij,nj->n", e_t, sigma, e_t)
     exact = -np.sum((volume * hoop / r_xy)[d["steel"]])
-    return exact, plain, plain + artificial, corrected, corrected + artificial
+    return exact, plain, plain + artificial, corrected, corrected + corrected_artificial
 
 
 def main():

@@ -439,6 +439,14 @@ void Simulation<dim>::flag_artificial_stress() {
   for (std::size_t b = 0; b < p_.size(); ++b) {
     has_artificial_stress_[b] = p_.artificial_stress[b].squaredNorm() > 0 ? 1.0 : 0.0;
   }
+  if (!settings_.momentum_correction) return;
+  // The artificial stress' pairs read R L^T, as the stress' (its share of a pair stays the
+  // same as in Eq. 1); heating and forces read the same array, so energy is conserved.
+  corrected_artificial_stress_.resize(p_.size());
+#pragma omp parallel for
+  for (std::size_t b = 0; b < p_.size(); ++b) {
+    corrected_artificial_stress_[b] = p_.artificial_stress[b] * p_.kernel_correction[b].transpose();
+  }
 }
 
 template <int dim>
@@ -469,7 +477,9 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
   in.artificial_stress_flag = has_artificial_stress_.data();
   in.stress_over_rho2 = stress_over_rho2_.empty() ? nullptr : stress_over_rho2_.data()->data();
   in.pressure_over_rho2 = pressure_over_rho2_.data();
-  in.artificial_stress = p_.artificial_stress.data()->data();
+  in.artificial_stress = settings_.momentum_correction && !corrected_artificial_stress_.empty()
+                             ? corrected_artificial_stress_.data()->data()
+                             : p_.artificial_stress.data()->data();
   in.kernel = settings_.kernel;
   in.particle_spacing = settings_.particle_spacing;
   in.artificial_stress_across_materials = settings_.artificial_stress_across_materials ? 1.0 : 0.0;

@@ -387,6 +387,8 @@ class Simulation {
   /// sigma L^T / rho^2 per particle with L its kernel_correction (forces loop, momentum
   /// correction only)
   std::vector<Tensor3> corrected_stress_over_rho2_;
+  /// R L^T per particle (both pair loops, momentum correction only)
+  std::vector<Tensor3> corrected_artificial_stress_;
   std::vector<double> has_artificial_stress_;  ///< 1 where R != 0, else 0 (pair loops)
   std::vector<double> pressure_over_rho2_;     ///< p / rho^2 per particle (forces loop)
   /// Per real particle: a fluid without artificial stress whose neighbour candidates are all

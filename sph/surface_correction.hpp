@@ -4,6 +4,7 @@
 // products fill the support, and is cut across a free face (M_nn ~ 0.5, ~ 0.8 along it).
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 
@@ -26,17 +27,28 @@ MomentBlock<dim> surface_moment(const MomentBlock<dim>& all) {
   return (1.0 - w) * MomentBlock<dim>::Identity() + w * all;
 }
 
-/// L = surface_moment(M_all)^-1 of the momentum correction, padded to 3 x 3; the identity where
-/// det < 0.05 (a particle with too few neighbours: dust, a thin strand). The edges where a face
-/// meets the bore or the outer surface have det 0.07-0.2 (1.5-mm ring, 30 us) and are corrected:
-/// with the rate corrections' 0.2 the ring carried 0.93 of its hoop force instead of 1.00
-/// (`compare/hoop_force.py`).
+/// L of the momentum correction, padded to 3 x 3: the inverse of surface_moment(M_all) with its
+/// eigenvalues (M is symmetric: x_ab (x) grad W ~ x_ab (x) x_ab) raised to at least 0.75, so L
+/// <= 4/3; the identity where det < 0.05 (too few neighbours: dust, a thin strand). A face layer
+/// has M ~ 0.8 along the face (its hoop, corrected in full) and ~ 0.5 across it; an edge where a
+/// face meets the bore or the outer surface ~ 0.65 along it (det 0.07-0.2 at 1.5 mm, 30 us).
+/// Inverted in full (det >= 0.05), the 1.5-mm ring carried 1.00 of its hoop force and the
+/// colliding rubber rings (hard cases, dx = 2 mm) blew up at 35 ms, the doubled stiffness
+/// across their faces; raised to 0.6 they tore at 36 ms; raised to 0.75 they bounce apart
+/// whole, at dx = 1 mm too once the artificial stress is corrected with the same L
+/// (Simulation::flag_artificial_stress), and the ring carries 0.96-0.985 of its hoop force
+/// (`compare/hoop_force.py`; docs/sph.md, "The hoop force").
 template <int dim>
 Tensor3 momentum_correction(const MomentBlock<dim>& all) {
+  constexpr double smallest_eigenvalue = 0.75, smallest_det = 0.05;
   const MomentBlock<dim> moment = surface_moment<dim>(all);
   const double det = moment.determinant();
   Tensor3 correction = Tensor3::Identity();
-  if (det > 0.05 && det < 5.0) correction.template topLeftCorner<dim, dim>() = moment.inverse();
+  if (!(det > smallest_det && det < 5.0)) return correction;
+  const Eigen::SelfAdjointEigenSolver<MomentBlock<dim>> eigen(0.5 * (moment + moment.transpose()));
+  const auto raised = eigen.eigenvalues().cwiseMax(smallest_eigenvalue);
+  correction.template topLeftCorner<dim, dim>() =
+      eigen.eigenvectors() * raised.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();
   return correction;
 }
 

@@ -459,9 +459,10 @@ TEST(PairSums, TheMomentumCorrectionCarriesAFreeRingsWholeHoopForce) {
   // faces are free). Eq. 1's sums carry this force through the kernel moment along the hoop,
   // M_tt, which the faces cut (~ 0.8 in a face layer, docs/sph.md "The hoop force"): a wall of
   // 4 x 4 particles has 12 of its 16 in a face layer (4 in two), so it carries ~ 0.85 of the
-  // force (0.81 measured: the corners lose more). The
-  // corrected form m_b (S_a L_a^T + S_b L_b^T) grad W with L = M^-1 (`momentum_correction`, the
-  // edges included) carries all of it, still
+  // force (less: the edges lose more). The
+  // corrected form m_b (S_a L_a^T + S_b L_b^T) grad W with L = M^-1 (`momentum_correction`)
+  // carries all of it in the face layers and, with L's eigenvalues capped at 4/3, ~ 0.65 x 4/3
+  // = 0.87 of it on the 4 edges: ~ (12 + 4 x 0.87) / 16 = 0.97 of the ring's. It still
   // conserves momentum (the pair term is antisymmetric), and its energy equation, S_a : sum
   // m_b (v_b - v_a) (x) L_a^T grad W (the own-material `own_weighted` read with L), returns the
   // forces' power exactly.
@@ -502,7 +503,7 @@ TEST(PairSums, TheMomentumCorrectionCarriesAFreeRingsWholeHoopForce) {
   }
   EXPECT_LT(plain / exact, 0.9);
   EXPECT_GT(plain / exact, 0.7);
-  EXPECT_NEAR(with_correction / exact, 1.0, 0.02);
+  EXPECT_NEAR(with_correction / exact, 0.97, 0.02);
   EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
   EXPECT_NEAR(power + stress_power, 0.0, 1e-12 * std::abs(power));
   EXPECT_GT(std::abs(power), 0.5 * std::abs(exact) * radial_speed);
