@@ -65,10 +65,19 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
 ///   the wall carries a layer-to-layer density mode excited at the bore, and 17 % of the 1:1
 ///   ring failed by its tension (docs/sph.md, "Density diffusion"). Not the solver's default:
 ///   it damps elastic waves (the oscillating plate lost 20 % of its amplitude, the rubber rings
-///   their rebound), which the rings, in plastic flow from the first microseconds, do not carry.
+///   their rebound), which the rings, in plastic flow from the first microseconds, do not carry;
+/// - the free-surface corrections for the empty part of the steel's support, in the continuity
+///   equation (`divergence correction`: uncorrected, the end faces read the isochoric expansion
+///   as a dilatation and 5.9 % of the ring failed before its first separation at 0.879 mm; docs/
+///   sph.md "The end faces") and in the momentum equation (`momentum correction`: uncorrected,
+///   the faces passed on 0.84-0.87 of the hoop stress' curvature force and the ring decelerated
+///   less than the FE's on the same load; docs/sph.md "The hoop force"). Together, as each
+///   alone trades one error against the other.
 Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
+  set_default(copy, "divergence correction", "true");
+  set_default(copy, "momentum correction", "true");
   // (not for the bonds, which integrate their own density, nor a steel without strength)
   const bool bonds = copy.get_string("steel/sph/formulation", "") == "total Lagrangian";
   const bool fluid = copy.get_string("steel/hardening", "") == "none";
