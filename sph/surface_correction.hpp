@@ -41,9 +41,10 @@ MomentBlock<dim> surface_moment(const MomentBlock<dim>& all) {
 template <int dim>
 Tensor3 momentum_correction(const MomentBlock<dim>& all) {
   constexpr double smallest_eigenvalue = 0.75, smallest_det = 0.05;
+  Tensor3 correction = Tensor3::Identity();
+  if (all.determinant() >= 0.9) return correction;  // inside: surface_moment is I
   const MomentBlock<dim> moment = surface_moment<dim>(all);
   const double det = moment.determinant();
-  Tensor3 correction = Tensor3::Identity();
   if (!(det > smallest_det && det < 5.0)) return correction;
   const Eigen::SelfAdjointEigenSolver<MomentBlock<dim>> eigen(0.5 * (moment + moment.transpose()));
   const auto raised = eigen.eigenvalues().cwiseMax(smallest_eigenvalue);
