@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_OUT = ROOT / "out/hard_cases"  # the full runs whose report is docs/hard_cases.md
 SPH = ROOT / "build/bin/ringfrag-sph"
 FEM = ROOT / "build/bin/ringfrag-fem"
 
@@ -548,9 +549,10 @@ def main():
     global SPH, FEM
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--small", action="store_true", help="reduced versions (the test suite)")
-    ap.add_argument("-o", "--out", default=str(ROOT / "out/hard_cases"))
+    ap.add_argument("-o", "--out", default=str(DEFAULT_OUT))
     ap.add_argument("--report", default=None,
-                    help="report path (default docs/hard_cases.md, with --small OUT/hard_cases.md)")
+                    help="report path (default docs/hard_cases.md for the full set in the default "
+                         "OUT; with --small or another OUT: OUT/hard_cases.md)")
     ap.add_argument("--sph", default=str(ROOT / "build/bin/ringfrag-sph"))
     ap.add_argument("--fem", default=str(ROOT / "build/bin/ringfrag-fem"))
     ap.add_argument("--report-only", action="store_true",
@@ -568,10 +570,13 @@ def main():
             ap.error(f"--only: unknown case '{k}' (known: {', '.join(CASES)})")
     ran = {k: run_and_keep(k, args.small, out) for k in only}
     results = [ran.get(k) or kept(k, args.small, out) for k in keys]
-    path = args.report or (out / "hard_cases.md" if args.small else ROOT / "docs/hard_cases.md")
+    # docs/ holds the report of the default folder's full runs only: a run elsewhere (another
+    # binary, other options) must not overwrite it with its few cases.
+    to_docs = not args.small and not args.report and out.resolve() == DEFAULT_OUT.resolve()
+    path = args.report or (ROOT / "docs/hard_cases.md" if to_docs else out / "hard_cases.md")
     report(results, args.small, path)
     print("report:", path)
-    if not args.small and not args.report:
+    if to_docs:
         rubber_rings_figure(out, ROOT / "docs/figures/hard_cases_rubber_rings.png")
     return 0 if all(held(r) or r.get("expected_unstable") for r in ran.values()) else 1
 
