@@ -127,7 +127,7 @@ struct SimulationSettings {
   /// layer takes the divergence corrected for the empty part of its support, tr(L M_all^-1)
   /// with M_all the moment over every neighbour (exact for a linear velocity field at a free
   /// surface, Eq. 1's where another material fills the support, between the two where it does
-  /// in part; blended to Eq. 1's inside, `surface_moment` in simulation.cpp), while the
+  /// in part; blended to Eq. 1's inside, `surface_moment` in surface_correction.hpp), while the
   /// deviatoric strain rate stays Eq. 1's. Uncorrected, a particle whose
   /// kernel is cut by a face (M_nn ~ 0.5 against ~ 0.8 along it) reads an isochoric flow as a
   /// dilatation and goes into hydrostatic tension (docs/sph.md, "The end faces").

@@ -15,6 +15,10 @@ namespace ringfrag::sph {
 template <int dim>
 using MomentBlock = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
 
+/// det M_all from which a particle is inside (its surface moment is I), and up to which it is
+/// in a surface layer (M_all in full), for both corrections.
+constexpr double inside_det = 0.9, surface_layer_det = 0.6;
+
 /// The moment the divergence and momentum corrections invert: M_all in a surface layer (det
 /// M_all <= 0.6; a flat face's layer ~ 0.3), the identity inside (det >= 0.9, the next layer ~
 /// 0.93), blended linearly between. Inside, M_all differs from I only by the lattice's
@@ -22,8 +26,8 @@ using MomentBlock = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
 /// decelerate less and drift from the FE (docs/sph.md, "The end faces").
 template <int dim>
 MomentBlock<dim> surface_moment(const MomentBlock<dim>& all) {
-  constexpr double inside = 0.9, surface = 0.6;
-  const double w = std::clamp((inside - all.determinant()) / (inside - surface), 0.0, 1.0);
+  const double w =
+      std::clamp((inside_det - all.determinant()) / (inside_det - surface_layer_det), 0.0, 1.0);
   return (1.0 - w) * MomentBlock<dim>::Identity() + w * all;
 }
 
@@ -42,7 +46,7 @@ template <int dim>
 Tensor3 momentum_correction(const MomentBlock<dim>& all) {
   constexpr double smallest_eigenvalue = 0.75, smallest_det = 0.05;
   Tensor3 correction = Tensor3::Identity();
-  if (all.determinant() >= 0.9) return correction;  // inside: surface_moment is I
+  if (all.determinant() >= inside_det) return correction;  // surface_moment is I
   const MomentBlock<dim> moment = surface_moment<dim>(all);
   const double det = moment.determinant();
   if (!(det > smallest_det && det < 5.0)) return correction;
