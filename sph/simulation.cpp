@@ -266,7 +266,9 @@ void Simulation<dim>::wrap_and_remove_escaped() {
     const Vec<dim>& x = p_.position[a];
     const bool inside = (x.array() >= boundaries_.domain_lower.array()).all() &&
                         (x.array() <= boundaries_.domain_upper.array()).all();
-    if (!inside) {
+    const bool products = p_.role[a] == Role::explosive;
+    if (!inside || (products && boundaries_.out_of_reach &&
+                    boundaries_.out_of_reach(x, p_.velocity[a], p_.sound_speed[a]))) {
       p_.active[a] = 0;
       removed_energy_ += p_.mass[a] * (0.5 * p_.velocity[a].squaredNorm() + p_.specific_energy[a]);
     }
@@ -672,8 +674,11 @@ void Simulation<dim>::update_materials(double dt) {
       }
       p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
-        const double factor = smoothing_factor_of(numerics_[p_.material[a]], settings_);
-        const double h0 = factor * settings_.particle_spacing;
+        // clamped about the h of the particle's own spacing at rest, (m / rho0)^(1/dim): a
+        // charge laid out coarser than the steel keeps its own range
+        const int m = p_.material[a];
+        const double factor = smoothing_factor_of(numerics_[m], settings_);
+        const double h0 = factor * spacing_of<dim>(p_.mass[a] / materials_[m]->reference_density());
         const double h = factor * spacing_of<dim>(p_.mass[a] / p_.density[a]);
         p_.smoothing_length[a] = std::clamp(h, 0.5 * h0, settings_.max_smoothing_growth * h0);
       }

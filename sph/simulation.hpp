@@ -93,6 +93,11 @@ struct Boundaries {
   /// the ring, for example. Infinite by default.
   Vec<dim> domain_lower = Vec<dim>::Constant(-INFINITY);
   Vec<dim> domain_upper = Vec<dim>::Constant(INFINITY);
+  /// A particle of the explosive (Role::explosive) for which this returns true at its position,
+  /// velocity and sound speed is removed, as one outside the box: the ring scenes' products that
+  /// can no longer act on the ring (sph/scenes/cylinders.cpp, `products_out_of_reach`). None by
+  /// default.
+  std::function<bool(const Vec<dim>&, const Vec<dim>&, double)> out_of_reach;
   /// Pressure [Pa] on particles with surface_area > 0, as a function of time and position.
   std::function<double(double, const Vec<dim>&)> surface_pressure;
   /// Specific force [m/s^2] on every active particle as a function of time, its initial and its
@@ -106,11 +111,13 @@ enum class InterfaceCorrection { off, full, divergence };
 
 struct SimulationSettings {
   KernelType kernel = KernelType::cubic_spline;
-  double cfl = 0.3;                   ///< Courant number of the time step
-  double particle_spacing = 0;        ///< initial lattice spacing dx [m] (artificial stress)
-  bool variable_smoothing = true;     ///< h = h_factor (m / rho)^(1/dim), clamped
+  double cfl = 0.3;             ///< Courant number of the time step
+  double particle_spacing = 0;  ///< initial lattice spacing dx [m] (artificial stress)
+  /// h = h_factor (m / rho)^(1/dim), clamped to [0.5, max_smoothing_growth] x its value at the
+  /// reference density, h_factor (m / rho0)^(1/dim)
+  bool variable_smoothing = true;
   double smoothing_factor = 1.2;      ///< h / dx
-  double max_smoothing_growth = 2.0;  ///< h <= growth * initial h
+  double max_smoothing_growth = 2.0;  ///< h <= growth * h at rest
   double min_time_step = 1e-14;       ///< floor; below it the run stops [s]
   /// Ceiling of the time step [s], none by default. For a scene whose initial state carries no
   /// signal speed (the cold inflow of the Noh implosion: c ~ 0, no acceleration, no pair

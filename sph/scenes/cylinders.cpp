@@ -85,6 +85,60 @@ Parameters with_ring_numerics(const Parameters& p) {
   return copy;
 }
 
+/// The charge's particle spacing over the case's dx, `explosive/sph/particle spacing factor`
+/// (default 1): a coarser charge (issue 14; docs/charge.md). The products need
+/// not be resolved as finely as the steel, and at the study's dx 88 % of the 1:1 ring's
+/// particles are explosive. The `fine layers` next to the bore keep the steel's dx: the push of
+/// Eq. 1's pairs across the density ratio carries an error that grows with the products'
+/// spacing there. Each particle's h is factor x its own cell's size, so pairs across a spacing
+/// step use h_ab = (h_a + h_b) / 2.
+struct ChargeSpacing {
+  double factor = 1;    ///< the core's spacing / dx [-]
+  int fine_layers = 0;  ///< radial layers of spacing dx next to the bore [-]
+};
+
+ChargeSpacing read_charge_spacing(const Parameters& p) {
+  const Scope sph(p, "explosive/sph");
+  ChargeSpacing c;
+  c.factor = sph.get({"particle spacing factor", 1.0, 1.0, 4.0, "-",
+                      "the charge's particle spacing / dx (1: the steel's)"});
+  c.fine_layers = static_cast<int>(sph.get(
+      {"fine layers", 0.0, 0, 100, "-", "radial layers at dx next to the bore (coarser charge)"}));
+  return c;
+}
+
+/// The charge's sites: at dx in its `fine_layers` outermost layers (r >= ri - n dx) and at
+/// factor dx inside them, both sharing the axial faces of `charge`.
+template <int dim>
+std::vector<Site<dim>> charge_sites(const CylinderRegion& charge, const LayoutChoice& layout,
+                                    double dx, const ChargeSpacing& spacing) {
+  const double fine_width = std::min(spacing.fine_layers * dx, charge.outer_radius);
+  if (spacing.factor == 1.0 || fine_width <= 0) {
+    return layout_sites<dim>(charge, layout, spacing.factor * dx, 1);
+  }
+  CylinderRegion fine = charge, core = charge;
+  fine.inner_radius = core.outer_radius = charge.outer_radius - fine_width;
+  std::vector<Site<dim>> sites = layout_sites<dim>(fine, layout, dx, 1);
+  if (core.outer_radius > 0) {
+    const std::vector<Site<dim>> inside = layout_sites<dim>(core, layout, spacing.factor * dx, 2);
+    sites.insert(sites.end(), inside.begin(), inside.end());
+  }
+  return sites;
+}
+
+/// The products that can no longer act on the ring (issue 14; docs/charge.md): beyond `margin`
+/// below its lower face (z < -margin) and moving down faster than their sound speed (v_z + c < 0),
+/// or above its upper face (z > height + margin) and moving up faster (v_z - c > 0). No signal of
+/// such a particle reaches the ring: it travels at most at c relative to the gas, and the gas
+/// further out moves out faster still (the products' axial rarefaction). `margin` keeps them out of
+/// the pairs of the products that touch the ring.
+std::function<bool(const Vec<3>&, const Vec<3>&, double)> products_out_of_reach(double height,
+                                                                                double margin) {
+  return [height, margin](const Vec<3>& x, const Vec<3>& v, double c) {
+    return (x[2] < -margin && v[2] + c < 0) || (x[2] > height + margin && v[2] - c > 0);
+  };
+}
+
 }  // namespace
 
 Scene<3> build_ring(const Parameters& parameters) {
@@ -105,7 +159,8 @@ Scene<3> build_ring(const Parameters& parameters) {
       {-d.charge_extension_left, 0.0, d.height, d.height + d.charge_extension_right}};
   std::uint64_t id = 0;
   add_sites(s, layout_sites<3>(steel, layout, dx, 0), 0, Role::ring, id);
-  add_sites(s, layout_sites<3>(charge, layout, dx, 1), 1, Role::explosive, id);
+  const ChargeSpacing spacing = read_charge_spacing(p);
+  add_sites(s, charge_sites<3>(charge, layout, dx, spacing), 1, Role::explosive, id);
   // Far-away products no longer act on the ring: remove them (domain box, case parameters).
   const Scope ring(p, "ring");
   const double radius = ring.get({"domain radius", 4.0 * d.outer_radius, 1e-3, 100, "m",
@@ -114,6 +169,17 @@ Scene<3> build_ring(const Parameters& parameters) {
                                   "beyond the charge ends (default 2 ro)"});
   s.boundaries.domain_lower = Vec<3>(-radius, -radius, -d.charge_extension_left - margin);
   s.boundaries.domain_upper = Vec<3>(radius, radius, d.height + d.charge_extension_right + margin);
+  // Products out of the ring's reach are removed too (their energy booked as the box's), from
+  // one support of the products' largest h beyond the ring's faces by default.
+  const double largest_support = 2.0 * s.settings.max_smoothing_growth *
+                                 smoothing_factor_of(s.numerics[1], s.settings) * spacing.factor *
+                                 dx;
+  if (ring.get_bool("drop unreachable products", true)) {
+    const double drop_margin =
+        ring.get({"drop margin", largest_support, 0, 1, "m",
+                  "beyond the ring's faces (default one support of the products' largest h)"});
+    s.boundaries.out_of_reach = products_out_of_reach(d.height, drop_margin);
+  }
   return s;
 }
 
@@ -201,7 +267,8 @@ Scene<2> build_gurney(const Parameters& parameters) {
   std::uint64_t id = 0;
   add_sites(s, layout_sites<2>({d.inner_radius, d.outer_radius, {}}, layout, dx, 0), 0, Role::ring,
             id);
-  add_sites(s, layout_sites<2>({0.0, d.inner_radius, {}}, layout, dx, 1), 1, Role::explosive, id);
+  add_sites(s, charge_sites<2>({0.0, d.inner_radius, {}}, layout, dx, read_charge_spacing(p)), 1,
+            Role::explosive, id);
   const double radius = 5.0 * d.outer_radius;
   s.boundaries.domain_lower = Vec<2>(-radius, -radius);
   s.boundaries.domain_upper = Vec<2>(radius, radius);

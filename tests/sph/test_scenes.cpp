@@ -121,6 +121,60 @@ double symmetric_fraction(const Particles<3>& p, double dx,
   return static_cast<double>(matched) / static_cast<double>(steel);
 }
 
+TEST(RingLayouts, ACoarserChargeHasItsExactMassAndItsOwnSpacing) {
+  // `explosive/sph/particle spacing factor = 2`: the charge laid out at 2 dx, the steel at dx.
+  // Each layout keeps both masses exact; a charge particle stands for about (2 dx)^3, an eighth
+  // as many of them, with h = 1.2 (its own volume)^(1/3).
+  for (const char* layout : {"cylindrical", "cubic"}) {
+    SCOPED_TRACE(layout);
+    const std::string entry = std::string("set layout = ") + layout + "\n";
+    const Scene<3> fine = scene3("ring", 1.5e-3, entry);
+    const Scene<3> coarse = scene3(
+        "ring", 1.5e-3,
+        entry +
+            "subsection explosive\nsubsection sph\nset particle spacing factor = 2\nend\nend\n");
+    EXPECT_NEAR(mass_of(coarse.particles, Role::ring) / kRingMass, 1.0, 0.005);
+    EXPECT_NEAR(mass_of(coarse.particles, Role::explosive) / kChargeMass, 1.0, 0.005);
+    std::size_t fine_charge = 0, coarse_charge = 0, ring = 0;
+    for (std::size_t a = 0; a < fine.particles.n_real; ++a) {
+      fine_charge += fine.particles.role[a] == Role::explosive;
+    }
+    const Particles<3>& p = coarse.particles;
+    for (std::size_t a = 0; a < p.n_real; ++a) {
+      const double spacing = std::cbrt(p.mass[a] / p.density[a]);
+      EXPECT_NEAR(p.smoothing_length[a], 1.2 * spacing, 1e-15);
+      const double dx = p.role[a] == Role::explosive ? 3e-3 : 1.5e-3;
+      EXPECT_NEAR(spacing / dx, 1.0, 0.25);  // the core's few cells near the axis are smaller
+      (p.role[a] == Role::explosive ? coarse_charge : ring) += 1;
+    }
+    EXPECT_NEAR(static_cast<double>(coarse_charge) / fine_charge, 1.0 / 8.0, 0.03);
+  }
+  EXPECT_THROW(scene3("ring", 1.5e-3,
+                      "subsection explosive\nsubsection sph\nset particle spacing factor = "
+                      "0.5\nend\nend\n"),
+               InputError);
+}
+
+TEST(RingScene, DropsOnlyProductsThatOutrunTheirOwnSoundAwayFromTheRing) {
+  // The ring's faces are z = 0 and z = h = 9.5 mm; the margin is one support of the products'
+  // largest h, 2 x 2 (growth) x 1.2 x 1.5 mm = 7.2 mm at dx = 1.5 mm. Removed: beyond the
+  // margin and moving away faster than the sound speed (no signal reaches back).
+  const Scene<3> s = scene3("ring", 1.5e-3);
+  const auto& drop = s.boundaries.out_of_reach;
+  ASSERT_TRUE(static_cast<bool>(drop));
+  const double c = 1000;
+  EXPECT_TRUE(drop(Vec<3>(0, 0, -7.3e-3), Vec<3>(0, 0, -1001), c));
+  EXPECT_FALSE(drop(Vec<3>(0, 0, -7.3e-3), Vec<3>(0, 0, -999), c));   // a signal gets back
+  EXPECT_FALSE(drop(Vec<3>(0, 0, -7.1e-3), Vec<3>(0, 0, -2000), c));  // within the margin
+  EXPECT_FALSE(drop(Vec<3>(0, 0, -40e-3), Vec<3>(0, 0, 500), c));     // coming back
+  EXPECT_TRUE(drop(Vec<3>(0.02, 0, 9.5e-3 + 7.3e-3), Vec<3>(300, 0, 1001), c));
+  EXPECT_FALSE(drop(Vec<3>(0.02, 0, 9.5e-3 + 7.3e-3), Vec<3>(300, 0, 999), c));
+  EXPECT_FALSE(drop(Vec<3>(0.05, 0, 5e-3), Vec<3>(5000, 0, 0), c));  // beside the ring: kept
+  const Scene<3> kept =
+      scene3("ring", 1.5e-3, "subsection ring\nset drop unreachable products = false\nend\n");
+  EXPECT_FALSE(static_cast<bool>(kept.boundaries.out_of_reach));
+}
+
 TEST(RingLayouts, CylindricalLayersKeepNoLatticeSymmetry) {
   const std::vector<std::function<Vec<3>(const Vec<3>&)>> maps = {
       [](const Vec<3>& x) { return Vec<3>(-x[1], x[0], x[2]); },  // rotation by 90 degrees
