@@ -50,7 +50,11 @@ Tensor3 momentum_correction(const MomentBlock<dim>& all) {
   const MomentBlock<dim> moment = surface_moment<dim>(all);
   const double det = moment.determinant();
   if (!(det > smallest_det && det < 5.0)) return correction;
-  const Eigen::SelfAdjointEigenSolver<MomentBlock<dim>> eigen(0.5 * (moment + moment.transpose()));
+  // The closed-form solver of the 2 x 2 / 3 x 3 symmetric eigenproblem: the iterative QR took
+  // 3.7 % of a ring run's time (perf, 1.5 mm); the L of the two agree to 1e-14 on 1e5 random
+  // moments I + E, |E_ij| < 0.3, near-degenerate ones included (a stand-alone check)
+  Eigen::SelfAdjointEigenSolver<MomentBlock<dim>> eigen;
+  eigen.computeDirect(0.5 * (moment + moment.transpose()));
   const auto raised = eigen.eigenvalues().cwiseMax(smallest_eigenvalue);
   correction.template topLeftCorner<dim, dim>() =
       eigen.eigenvectors() * raised.cwiseInverse().asDiagonal() * eigen.eigenvectors().transpose();

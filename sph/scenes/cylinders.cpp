@@ -72,7 +72,14 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
 ///   sph.md "The end faces") and in the momentum equation (`momentum correction`: uncorrected,
 ///   the faces passed on 0.84-0.87 of the hoop stress' curvature force and the ring decelerated
 ///   less than the FE's on the same load; docs/sph.md "The hoop force"). Together, as each
-///   alone trades one error against the other.
+///   alone trades one error against the other;
+/// - the steel's h = 1.5 (m / rho)^(1/3), a support of 3 dx: the wall stretches along the hoop
+///   to about 2.2 dx between neighbours by its first separation (r / r0 = 2.2), beyond the core
+///   of the case's 2.4 dx support, and at 0.879 mm the damage-free wall lost its hoop stress from
+///   40 us (573 MPa at 60 us against the FE's 1038); at 1.5 dx it holds (1086 MPa), the FE-SPH
+///   velocity difference to 120 us falls from 7.7 to 2.2 % and the ring breaks into as many
+///   fragments as at 1.5 mm (docs/fem_replay_check.md, "The steel's kernel length"). Fewer,
+///   longer steps (dt goes as h) keep the cost.
 Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
@@ -81,7 +88,10 @@ Parameters with_ring_numerics(const Parameters& p) {
   // (not for the bonds, which integrate their own density, nor a steel without strength)
   const bool bonds = copy.get_string("steel/sph/formulation", "") == "total Lagrangian";
   const bool fluid = copy.get_string("steel/hardening", "") == "none";
-  if (!bonds && !fluid) set_default(copy, "steel/sph/density diffusion", "0.1");
+  if (!bonds && !fluid) {
+    set_default(copy, "steel/sph/density diffusion", "0.1");
+    set_default(copy, "steel/sph/smoothing length factor", "1.5");
+  }
   return copy;
 }
 

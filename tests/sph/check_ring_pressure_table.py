@@ -98,10 +98,16 @@ def main():
     if not 0.98 <= ratio <= upper:
         failures.append(f"table run: momentum / impulse = {ratio:.3f} outside [0.98, {upper:.3f}]")
 
-    # 3. The recording of the ring on its charge, and its replay.
+    # 3. The recording of the ring on its charge, and its replay, with the steel's h at 1.2 dx:
+    # at this dx the rings' 1.5 dx (a 9 mm support) spans the whole 9.5 mm wall, and the
+    # products' pair force reaches every layer, where a bore table cannot put it (at 1.5 mm the
+    # bore-table replay differs by 4.7 % at 1.2 dx and 7.2 % at 1.5 dx: docs/sph.md, "Recorded
+    # bore loading"; the replay the cross-check uses, ring_load.csv, holds at any h:
+    # check_recorded_load.py). What is checked here is the recording and its momentum balance.
     end = 9e-6
+    kernel = ["--set", "steel/sph/smoothing length factor=1.2"]
     run(exe, source / "cases" / "ring_1x1.prm", work / "ring", "--dx", f"{DX}",
-        "--end-time", f"{end}")
+        "--end-time", f"{end}", *kernel)
     header, rows = read_table(work / "ring" / "bore_pressure.csv")
     if header != ["time_s", "z_m", "pressure_pa"]:
         failures.append(f"bore_pressure.csv header {header}")
@@ -129,7 +135,7 @@ def main():
             failures.append(f"bin z = {zb}: peak {peak / 1e9:.3g} GPa outside 0.5 .. 3 p_s(1)")
     replay = work / "replay"
     run(exe, case, replay, "--dx", f"{DX}", "--end-time", f"{end}", "--set", "bore/loading=table",
-        "--set", f"bore/table file={(work / 'ring' / 'bore_pressure.csv').resolve()}")
+        "--set", f"bore/table file={(work / 'ring' / 'bore_pressure.csv').resolve()}", *kernel)
     charge = np.genfromtxt(work / "ring" / "history.csv", delimiter=",", names=True)
     alone = np.genfromtxt(replay / "history.csv", delimiter=",", names=True)
     v_charge = charge["ring_mean_radial_velocity_mps"]

@@ -66,26 +66,29 @@ TEST(RingLayouts, CubicIsTheStudysLattice) {
 }
 
 TEST(RingLayouts, SmoothingLengthFollowsEachParticlesVolume) {
+  // h = factor V^(1/3): the ring scenes' steel 1.5 (with_ring_numerics), the case's 1.2 for the
+  // charge.
   for (const char* layout : {"cylindrical", "cubic"}) {
     const Scene<3> s = scene3("ring", 1.5e-3, std::string("set layout = ") + layout + "\n");
     const Particles<3>& p = s.particles;
     for (std::size_t a = 0; a < p.n_real; ++a) {
       const double volume = p.mass[a] / p.density[a];
-      EXPECT_NEAR(p.smoothing_length[a], 1.2 * std::cbrt(volume), 1e-15);
+      const double factor = p.role[a] == Role::ring ? 1.5 : 1.2;
+      EXPECT_NEAR(p.smoothing_length[a], factor * std::cbrt(volume), 1e-15);
       EXPECT_NEAR(std::cbrt(volume) / 1.5e-3, 1.0, 0.12);  // cells of about dx^3
     }
   }
 }
 
 TEST(RingLayouts, AMaterialsOwnSmoothingLengthFactorSetsItsParticlesH) {
-  // `steel/sph/smoothing length factor = 1.5`: h = 1.5 V^(1/3) for the ring, the case's 1.2 for
+  // `steel/sph/smoothing length factor = 1.3`: h = 1.3 V^(1/3) for the ring, the case's 1.2 for
   // the charge; a factor below 0.5 (other than 0, the case's) is refused.
   const Scene<3> s = scene3("ring", 1.5e-3,
                             "subsection steel\nsubsection sph\nset smoothing length factor = "
-                            "1.5\nend\nend\n");
+                            "1.3\nend\nend\n");
   const Particles<3>& p = s.particles;
   for (std::size_t a = 0; a < p.n_real; ++a) {
-    const double factor = p.role[a] == Role::ring ? 1.5 : 1.2;
+    const double factor = p.role[a] == Role::ring ? 1.3 : 1.2;
     EXPECT_NEAR(p.smoothing_length[a], factor * std::cbrt(p.mass[a] / p.density[a]), 1e-15);
   }
   EXPECT_THROW(scene3("ring", 1.5e-3,
@@ -142,7 +145,7 @@ TEST(RingLayouts, ACoarserChargeHasItsExactMassAndItsOwnSpacing) {
     const Particles<3>& p = coarse.particles;
     for (std::size_t a = 0; a < p.n_real; ++a) {
       const double spacing = std::cbrt(p.mass[a] / p.density[a]);
-      EXPECT_NEAR(p.smoothing_length[a], 1.2 * spacing, 1e-15);
+      EXPECT_NEAR(p.smoothing_length[a], (p.role[a] == Role::ring ? 1.5 : 1.2) * spacing, 1e-15);
       const double dx = p.role[a] == Role::explosive ? 3e-3 : 1.5e-3;
       EXPECT_NEAR(spacing / dx, 1.0, 0.25);  // the core's few cells near the axis are smaller
       (p.role[a] == Role::explosive ? coarse_charge : ring) += 1;
