@@ -39,7 +39,8 @@ struct FragmentList {
 template <int dim>
 class CrackSurface;
 
-/// Fragments of the current state; `search` must hold the lists of the current positions.
+/// Fragments of the current state of one rank's particles; `search` holds candidate lists that
+/// cover the current positions and h (sph/parallel/distributed_fragments.hpp for several ranks).
 /// `cracks`: the failed particles that cut bonds (sph/crack_surface.hpp), none if null.
 template <int dim>
 FragmentList<dim> find_fragments(const Particles<dim>& p, const NeighbourSearch<dim>& search,

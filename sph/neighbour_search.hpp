@@ -62,7 +62,11 @@ class NeighbourSearch {
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     offset_.assign(n + 1, 0);
     if (buffers_.size() < chunks) buffers_.resize(chunks);
-    used_.assign(chunks, 0);
+    used_.resize(chunks, 0);
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {  // the last build's size and 5 %
+      buffers_[chunk].resize(used_[chunk] + used_[chunk] / 20 + 1024);
+      used_[chunk] = 0;
+    }
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
       std::size_t used = 0;
@@ -79,6 +83,7 @@ class NeighbourSearch {
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
       std::copy_n(buffers_[chunk].begin(), used_[chunk],
                   candidates_.begin() + offset_[chunk * kChunk]);
+      std::vector<std::uint32_t>().swap(buffers_[chunk]);  // (below)
     }
     neighbours_.resize(candidates_.size());
     distance2_.resize(candidates_.size());
@@ -340,7 +345,7 @@ class NeighbourSearch {
         if (dim > 1) row += count_[0] * j;
         if (dim > 2) row += count_[0] * count_[1] * k;
         const std::uint32_t begin = cell_start_[row + lo[0]], end = cell_start_[row + hi[0] + 1];
-        if (out.size() < used + (end - begin)) out.resize(2 * (used + (end - begin)) + 1024);
+        if (out.size() < used + (end - begin)) out.resize(used + used / 4 + (end - begin) + 1024);
         used =
             append_in_range(xa, reach, static_cast<std::uint32_t>(a), begin, end, out.data(), used);
       }
@@ -404,8 +409,11 @@ class NeighbourSearch {
   std::vector<double> kernel_smoothing_;  ///< h (select: h_ab of the kept pairs)
   std::vector<Vec<dim>> built_position_;  ///< real particles at the last build
   std::vector<double> built_smoothing_;
-  std::vector<std::vector<std::uint32_t>> buffers_;  ///< per chunk, kept between builds
-  std::vector<std::size_t> used_;                    ///< entries of buffers_ in use
+  /// Per chunk, during a build only, sized by the chunk's candidates at the last build plus 5 %:
+  /// kept between builds they held a second copy of the candidates with up to twice their size
+  /// in slack, a fifth of a ring run's memory (docs/sph.md, "Distributed runs": Memory).
+  std::vector<std::vector<std::uint32_t>> buffers_;
+  std::vector<std::size_t> used_;  ///< entries of buffers_ in use
 };
 
 }  // namespace ringfrag::sph

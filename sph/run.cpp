@@ -66,11 +66,40 @@ struct Progress {
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 };
 
-/// The simulation of a built scene, with its share of the particles on a distributed run.
+/// The scene, or on a distributed run this rank's share of it. A builder that honours its
+/// ParticleFilter is run twice: once to offer every rank's sample of the sites (global id mod
+/// rank count) to the first partition, once to build the particles of the own region only;
+/// another builds the whole scene, which is then cut (docs/sph.md, "Distributed runs").
+template <int dim>
+Scene<dim> build_own_share(const Parameters& parameters, DomainDecomposition<dim>* decomposition) {
+  if (!decomposition) return build_scene<dim>(parameters);
+  const Ranks& ranks = decomposition->ranks();
+  const auto size = static_cast<std::uint64_t>(ranks.size());
+  const auto rank = static_cast<std::uint64_t>(ranks.rank());
+  std::vector<double> sample;
+  std::vector<std::uint64_t> ids;
+  Scene<dim> scene = build_scene<dim>(parameters, [&](const Vec<dim>& x, std::uint64_t id) {
+    if (id % size == rank) {
+      sample.insert(sample.end(), x.data(), x.data() + dim);
+      ids.push_back(id);
+    }
+    return false;
+  });
+  if (!scene.filtered) {
+    decomposition->keep_own_share(scene.particles);
+    return scene;
+  }
+  decomposition->partition_first(sample, ids);
+  sample = {};
+  ids = {};
+  return build_scene<dim>(parameters,
+                          [&](const Vec<dim>& x, std::uint64_t) { return decomposition->owns(x); });
+}
+
+/// The simulation of a built scene (on a distributed run, of this rank's share).
 template <int dim>
 std::unique_ptr<Simulation<dim>> make_simulation(Scene<dim>& scene,
                                                  DomainDecomposition<dim>* decomposition) {
-  if (decomposition) decomposition->keep_own_share(scene.particles);
   auto sim = std::make_unique<Simulation<dim>>(
       std::move(scene.particles), std::move(scene.materials), std::move(scene.numerics),
       std::move(scene.boundaries), scene.settings);
@@ -120,16 +149,6 @@ class SphRun {
 template <int dim>
 SphRun<dim>::SphRun(const Parameters& parameters, const RunOptions& options, const fs::path& dir)
     : options_(options), ranks_(Ranks::world()), dir_(dir) {
-  Scene<dim> scene = build_scene<dim>(parameters);  // the whole scene on every rank
-  scene_ = scene.name;
-  n_particles_ = scene.particles.n_real;
-  end_time_ = scene.end_time;
-  dx_ = scene.settings.particle_spacing;
-  std::ostringstream log;  // what rank 0 reports
-  log << "ringfrag-sph: scene '" << scene_ << "' (" << dim << "D), " << n_particles_
-      << " particles, dx = " << dx_ << " m, end time " << end_time_ << " s, " << ranks_.size()
-      << " rank(s) x " << thread_count() << " thread(s)\n";
-  for (const auto& m : scene.materials) log << "  " << m->describe() << "\n";
   // Distributed runs repartition when the largest rank cost (particles plus their neighbour
   // candidates) exceeds the mean by this factor, checked at each candidate rebuild [-]; default
   // 1.1 (docs/sph.md, "Distributed runs"), 1 repartitions at every rebuild. Read on one rank too.
@@ -137,6 +156,16 @@ SphRun<dim>::SphRun(const Parameters& parameters, const RunOptions& options, con
   if (ranks_.distributed()) {
     decomposition_ = std::make_unique<DomainDecomposition<dim>>(ranks_, imbalance_limit);
   }
+  Scene<dim> scene = build_own_share(parameters, decomposition_.get());
+  scene_ = scene.name;
+  n_particles_ = ranks_.sum(static_cast<std::uint64_t>(scene.particles.n_real));
+  end_time_ = scene.end_time;
+  dx_ = scene.settings.particle_spacing;
+  std::ostringstream log;  // what rank 0 reports
+  log << "ringfrag-sph: scene '" << scene_ << "' (" << dim << "D), " << n_particles_
+      << " particles, dx = " << dx_ << " m, end time " << end_time_ << " s, " << ranks_.size()
+      << " rank(s) x " << thread_count() << " thread(s)\n";
+  for (const auto& m : scene.materials) log << "  " << m->describe() << "\n";
   sim_ = make_simulation(scene, decomposition_.get());
   read_schedule(parameters);
   refuse_undeclared_entries(parameters);  // a misspelt entry; a declared one unused here is noted
@@ -168,8 +197,8 @@ void SphRun<dim>::read_schedule(const Parameters& parameters) {
 /// The fragments of the current state, and every output told of them.
 template <int dim>
 FragmentList<dim> snapshot(const Simulation<dim>& sim, OutputList<dim>& outputs) {
-  FragmentList<dim> f =
-      find_fragments_across_ranks(sim.particles(), Ranks::world(), 2, &sim.cracks());
+  FragmentList<dim> f = find_fragments_across_ranks(sim.particles(), sim.neighbours(),
+                                                    sim.decomposition(), 2, &sim.cracks());
   for (auto& o : outputs) o->at_snapshot(sim, f);
   return f;
 }

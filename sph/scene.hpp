@@ -4,6 +4,8 @@
 // below are shared by the builders.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,10 +15,18 @@
 
 namespace ringfrag::sph {
 
+/// Which particles a builder adds on this rank of a distributed run: keep(x, id) for the particle
+/// of global id `id` at x; empty keeps all (docs/sph.md, "Distributed runs": Building the scene).
+template <int dim>
+using ParticleFilter = std::function<bool(const Vec<dim>& position, std::uint64_t id)>;
+
 template <int dim>
 struct Scene {
   std::string name;
   Particles<dim> particles;
+  /// The builder honoured its ParticleFilter: `particles` are the kept ones only, with the ids
+  /// the whole scene gives them. False: the whole scene, whatever the filter.
+  bool filtered = false;
   std::vector<std::unique_ptr<Material>> materials;
   std::vector<MaterialNumerics> numerics;
   Boundaries<dim> boundaries;
@@ -27,7 +37,7 @@ struct Scene {
 /// Builds the scene the case file names (`scene`), which must be a `dim`-dimensional one; its
 /// particle spacing is the case's `dx` (the command line's --dx sets that entry).
 template <int dim>
-Scene<dim> build_scene(const Parameters& parameters);
+Scene<dim> build_scene(const Parameters& parameters, const ParticleFilter<dim>& keep = {});
 
 // Helpers shared by the builders ------------------------------------------------------------
 

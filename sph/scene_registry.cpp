@@ -50,16 +50,16 @@ int scene_dimension(const std::string& name) {
 namespace ringfrag::sph {
 
 template <int dim>
-Scene<dim> build_scene(const Parameters& parameters) {
+Scene<dim> build_scene(const Parameters& parameters, const ParticleFilter<dim>& keep) {
   const std::string name = parameters.get_string("scene");
   if (scene_dimension(name) != dim) {
     throw InputError("scene '" + name + "' is not a " + std::to_string(dim) + "D scene");
   }
-  return scene_type<dim>(name).build(parameters);
+  return scene_type<dim>(name).build(parameters, keep);
 }
 
-template Scene<1> build_scene<1>(const Parameters&);
-template Scene<2> build_scene<2>(const Parameters&);
-template Scene<3> build_scene<3>(const Parameters&);
+template Scene<1> build_scene<1>(const Parameters&, const ParticleFilter<1>&);
+template Scene<2> build_scene<2>(const Parameters&, const ParticleFilter<2>&);
+template Scene<3> build_scene<3>(const Parameters&, const ParticleFilter<3>&);
 
 }  // namespace ringfrag::sph

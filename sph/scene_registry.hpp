@@ -1,7 +1,7 @@
 // The SPH scenes, each registered from its own file (`set scene = NAME` in the case file):
 //
 //   namespace {
-//   Scene<3> build_my_scene(const Parameters& p) { ... }
+//   Scene<3> build_my_scene(const Parameters& p, const ParticleFilter<3>&) { ... }
 //   const bool registered = register_scene<3>("my scene", {build_my_scene});
 //   }
 //
@@ -21,8 +21,9 @@ namespace ringfrag::sph {
 
 template <int dim>
 struct SceneType {
-  /// Builds the scene from the case file.
-  Scene<dim> (*build)(const Parameters& parameters) = nullptr;
+  /// Builds the scene from the case file; a builder may build only the particles `keep` keeps
+  /// (and then sets Scene::filtered).
+  Scene<dim> (*build)(const Parameters& parameters, const ParticleFilter<dim>& keep) = nullptr;
   /// Appends the scene's own outputs (null: the common ones only).
   void (*add_outputs)(OutputList<dim>& outputs, const OutputContext<dim>& context) = nullptr;
   /// The run ends with compare/plot_ring.py on its output directory (ring.png).

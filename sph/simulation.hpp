@@ -250,6 +250,8 @@ class Simulation {
   Particles<dim>& particles() { return p_; }
   const std::vector<std::unique_ptr<Material>>& materials() const { return materials_; }
   const NeighbourSearch<dim>& neighbours() const { return search_; }
+  /// The ranks' decomposition of a distributed run, null on one rank.
+  const DomainDecomposition<dim>* decomposition() const { return decomposition_; }
   const SimulationSettings& settings() const { return settings_; }
   EnergyBalance energy() const;
   /// Sorts the real particles by cell (locality) at the next rebuild of the neighbour

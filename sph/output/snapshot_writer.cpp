@@ -210,7 +210,15 @@ void write_snapshot_file(const std::string& path, double time, long step, const 
   // A failed write is reported once, by the OutputError below, not by HDF5's error stack.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  if (collective) H5Pset_fapl_mpio(access.get(), MPI_COMM_WORLD, MPI_INFO_NULL);
+  if (collective) {
+    // MPI-IO's collective buffer: 4 MiB instead of OpenMPI's 2 x 16 MiB on each aggregating rank,
+    // at the top of a rank's memory at a snapshot (issue 18); a snapshot is a few MB per rank.
+    MPI_Info info;
+    MPI_Info_create(&info);
+    MPI_Info_set(info, "cb_buffer_size", "4194304");
+    H5Pset_fapl_mpio(access.get(), MPI_COMM_WORLD, info);
+    MPI_Info_free(&info);
+  }
   H5Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose);
   if (!file.valid()) fail_output("cannot create HDF5 file '" + path + "': " + std::strerror(errno));
 

@@ -1,24 +1,35 @@
-// Fragments of a ring whose particles are spread over the MPI ranks.
+// Fragments of a ring whose particles are spread over the MPI ranks, without gathering the ring
+// (docs/sph.md, "Distributed runs": Fragments).
 //
-// The ring particles (position, velocity, mass, h, id, whether intact) are gathered to rank 0,
-// sorted by global id, and the serial fragment detection (sph/fragments.hpp) runs there on its
-// own neighbour search over them: the link criterion |x_a - x_b| < h_a + h_b between intact ring
-// particles is the solver's, so components spanning ranks join as in a serial run. The id order
-// makes every fragment sum (mass, centre, velocity) the same on any rank count, bitwise. Rank 0
-// holds a copy of every ring particle meanwhile (a Particles record, ~0.7 kB each: 70 MB for
-// 1e5 ring particles). One rank runs the same code (no MPI needed).
+// The link between two intact ring particles is sph/fragments.hpp's (|x_a - x_b| < h_a + h_b,
+// or a bond), looked for among the solver's neighbour candidates, which hold every pair within
+// h_a + h_b + skin at the last rebuild and this rank's copies of the other ranks' particles near
+// its region (their positions and h as refreshed after the material update). Each rank joins its
+// own particles (union-find); a component's label is the smallest global id in it, which crosses
+// the ranks through the copies until no label falls (one exchange of 8 bytes per copy and one
+// reduction per pass; a component crossing k cuts needs about k passes). Each component's sums
+// (mass, centre, velocity) are taken on one rank (label mod rank count) over its members in id
+// order, so they are bitwise those of one rank; the ring's and the dust's masses are exact
+// integer sums of the masses (scaled by one power of two), which no order changes. Only the
+// fragments (components of at least `min_particles`) go to rank 0 to be ordered; every rank
+// gets the list. Memory: O(particles of the rank).
 #pragma once
 
 #include "sph/fragments.hpp"
+#include "sph/parallel/domain_decomposition.hpp"
 #include "sph/parallel/ranks.hpp"
 
 namespace ringfrag::sph {
 
-/// On rank 0: the full list. On every rank: fragment_of for its own real particles (the other
-/// members are empty on the other ranks). Collective.
-/// `cracks`: the failed particles that cut bonds (one rank only; Simulation refuses them on more).
+/// The fragments of the current state, on every rank, with fragment_of for the rank's real
+/// particles. `search` holds the candidate lists of `p` (its real particles, then the other
+/// ranks' copies of `decomposition`, then the boundary ghosts, whose links count as their
+/// source's); `decomposition` null: one rank. `cracks`: the failed particles that cut bonds
+/// (one rank only). Collective.
 template <int dim>
-FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p, const Ranks& ranks,
+FragmentList<dim> find_fragments_across_ranks(const Particles<dim>& p,
+                                              const NeighbourSearch<dim>& search,
+                                              const DomainDecomposition<dim>* decomposition,
                                               std::size_t min_particles = 2,
                                               const CrackSurface<dim>* cracks = nullptr);
 

@@ -90,6 +90,17 @@ template <int dim>
 DomainDecomposition<dim>::~DomainDecomposition() = default;
 
 template <int dim>
+void DomainDecomposition<dim>::partition_first(const std::vector<double>& coordinates,
+                                               const std::vector<std::uint64_t>& ids) {
+  partition_->partition(coordinates, ids, std::vector<double>(ids.size(), 1.0));
+}
+
+template <int dim>
+bool DomainDecomposition<dim>::owns(const Vec<dim>& x) const {
+  return partition_->owner(x.data()) == ranks_.rank();
+}
+
+template <int dim>
 void DomainDecomposition<dim>::keep_own_share(Particles<dim>& p) {
   p.remove_ghosts();
   const std::size_t n = p.n_real, size = static_cast<std::size_t>(ranks_.size());
@@ -101,11 +112,11 @@ void DomainDecomposition<dim>::keep_own_share(Particles<dim>& p) {
   }
   std::vector<std::uint64_t> ids(block.size());
   for (std::size_t k = 0; k < block.size(); ++k) ids[k] = p.id[block[k]];
-  partition_->partition(coordinates_of(p, block), ids, std::vector<double>(block.size(), 1.0));
+  partition_first(coordinates_of(p, block), ids);
   std::vector<std::size_t> mine;
   for (std::size_t a = 0; a < n; ++a) {
-    const bool owned = p.active[a] ? partition_->owner(p.position[a].data()) == ranks_.rank()
-                                   : a * size / std::max<std::size_t>(n, 1) == rank;
+    const bool owned =
+        p.active[a] ? owns(p.position[a]) : a * size / std::max<std::size_t>(n, 1) == rank;
     if (owned) mine.push_back(a);
   }
   p.permute(mine);
@@ -194,6 +205,7 @@ void DomainDecomposition<dim>::migrate(Particles<dim>& p,
     }
   }
   p.n_real = slot;
+  release_buffers();
 }
 
 template <int dim>
@@ -235,6 +247,14 @@ void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double halo
       p.ghost_source[slot] = -1;  // a copy of another rank's particle: no local source
     }
   }
+  release_buffers();
+}
+
+template <int dim>
+void DomainDecomposition<dim>::release_buffers() {
+  // Full records of every remote ghost, twice: not kept until the next exchange.
+  std::vector<std::vector<char>>().swap(send_buffers_);
+  std::vector<std::vector<char>>().swap(receive_buffers_);
 }
 
 template <int dim>
@@ -268,6 +288,22 @@ void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
   }
   ++profile_.refreshes;
   profile_.seconds += seconds_since(start);
+}
+
+template <int dim>
+void DomainDecomposition<dim>::copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const {
+  const int size = ranks_.size(), rank = ranks_.rank();
+  std::vector<std::vector<char>> send(size), received(size);
+  for (int r = 0; r < size; ++r) {
+    for (std::uint32_t a : ghost_sends_[r]) put(send[r], values[a]);
+    received[r].resize(r == rank ? 0 : ghost_count_[r] * sizeof(std::uint64_t));
+  }
+  ranks_.exchange(send, received, true);
+  for (int r = 0; r < size; ++r) {
+    if (r == rank) continue;
+    const char* in = received[r].data();
+    for (std::size_t k = 0; k < ghost_count_[r]; ++k) take(in, values[ghost_first_[r] + k]);
+  }
 }
 
 template class DomainDecomposition<1>;

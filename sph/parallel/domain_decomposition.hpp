@@ -59,6 +59,12 @@ class DomainDecomposition {
   /// Every rank built the whole initial scene: keeps this rank's share of it (the first RCB
   /// partition, unit weights). Call before the Simulation is constructed.
   void keep_own_share(Particles<dim>& p);
+  /// The first RCB partition (unit weights) of the points every rank offers (`coordinates`: dim
+  /// per point, with their global ids); together the ranks' offers are the scene's particles.
+  void partition_first(const std::vector<double>& coordinates,
+                       const std::vector<std::uint64_t>& ids);
+  /// Whether a particle at x belongs to this rank's region.
+  bool owns(const Vec<dim>& x) const;
 
   /// Steps 1-3 above. `p` holds no ghosts; `carried` are per-real-particle arrays that move
   /// with their particles; cost is one of them (or null: unit weights).
@@ -67,6 +73,11 @@ class DomainDecomposition {
   /// The remote ghosts' fields that `changed`, from their owners (after redistribute, the first
   /// call is a no-op: the records are fresh).
   void refresh(Particles<dim>& p, GhostUpdate changed);
+
+  /// Copies `values` of the real particles (one per particle slot, ghosts included) to this
+  /// rank's copies of other ranks' particles, from their owners; the lists are those of the last
+  /// redistribute. Collective. (Values the ghost refresh does not carry: fragment labels.)
+  void copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const;
 
   std::size_t remote_ghosts() const { return remote_count_; }
   const Ranks& ranks() const { return ranks_; }
@@ -80,6 +91,7 @@ class DomainDecomposition {
  private:
   void migrate(Particles<dim>& p, const std::vector<std::vector<double>*>& carried);
   void make_remote_ghosts(Particles<dim>& p, double halo);
+  void release_buffers();
 
   const Ranks& ranks_;
   double imbalance_limit_;

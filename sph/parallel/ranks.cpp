@@ -49,7 +49,8 @@ void min_tagged(void* in, void* inout, int* count, MPI_Datatype*) {
 
 }  // namespace
 
-Ranks::Ranks() {
+Ranks::Ranks(bool world) {
+  if (!world) return;
   int initialised = 0, finalised = 0;
   MPI_Initialized(&initialised);
   MPI_Finalized(&finalised);
@@ -60,7 +61,12 @@ Ranks::Ranks() {
 }
 
 const Ranks& Ranks::world() {
-  static const Ranks ranks;
+  static const Ranks ranks(true);
+  return ranks;
+}
+
+const Ranks& Ranks::single() {
+  static const Ranks ranks(false);
   return ranks;
 }
 
@@ -92,11 +98,14 @@ double Ranks::min(double value) const {
   return value;
 }
 std::uint64_t Ranks::sum(std::uint64_t value) const {
+  sum(&value, 1);
+  return value;
+}
+void Ranks::sum(std::uint64_t* values, int count) const {
   Waiting waiting(wait_seconds_);
   if (distributed()) {
-    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
   }
-  return value;
 }
 bool Ranks::any(bool value) const {
   Waiting waiting(wait_seconds_);

@@ -14,6 +14,8 @@ class Ranks {
  public:
   /// MPI_COMM_WORLD if MPI is initialised, else a single rank.
   static const Ranks& world();
+  /// One rank, whether or not MPI is initialised (a serial computation inside a distributed run).
+  static const Ranks& single();
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -28,6 +30,7 @@ class Ranks {
   double max(double value) const;
   double min(double value) const;
   std::uint64_t sum(std::uint64_t value) const;
+  void sum(std::uint64_t* values, int count) const;
   bool any(bool value) const;
   /// Sum of `value` over the ranks below this one.
   std::uint64_t exclusive_prefix_sum(std::uint64_t value) const;
@@ -58,7 +61,7 @@ class Ranks {
   double wait_seconds() const { return wait_seconds_; }
 
  private:
-  Ranks();
+  explicit Ranks(bool world);
   int rank_ = 0, size_ = 1;
   mutable double wait_seconds_ = 0;
 };

@@ -21,27 +21,32 @@
 namespace ringfrag::sph {
 namespace {
 
-/// Adds the particles of `sites` as material `index` with `role`, numbered from `id` on: mass
-/// rho0 V and smoothing length h = factor V^(1/dim) from each site's cell volume V, the h the
-/// solver keeps from the first step on (h = factor (m / rho)^(1/dim), `variable smoothing
-/// length`); V is about dx^dim in either layout. Returns the indices of the particles of the
-/// innermost radial layer.
+/// Adds the particles of `sites` that `keep` keeps as material `index` with `role`, numbered
+/// from `id` on (every site takes an id, kept or not: the ids are the whole scene's on every
+/// rank): mass rho0 V and smoothing length h = factor V^(1/dim) from each site's cell volume V,
+/// the h the solver keeps from the first step on (h = factor (m / rho)^(1/dim), `variable
+/// smoothing length`); V is about dx^dim in either layout. Returns the indices of the added
+/// particles of the innermost radial layer.
 template <int dim>
 std::vector<std::size_t> add_sites(Scene<dim>& scene, const std::vector<Site<dim>>& sites,
-                                   int index, Role role, std::uint64_t& id) {
+                                   int index, Role role, std::uint64_t& id,
+                                   const ParticleFilter<dim>& keep) {
   const Material& m = *scene.materials[index];
   const double rho = m.reference_density();
+  const double factor = smoothing_factor_of(scene.numerics[index], scene.settings);
   std::vector<std::size_t> innermost;
   for (const Site<dim>& site : sites) {
+    const std::uint64_t site_id = id++;
+    if (keep && !keep(site.position, site_id)) continue;
     const Vector3 x3 = in_space(site.position);
-    ringfrag::MaterialState state = m.initial_state(id, x3);
+    ringfrag::MaterialState state = m.initial_state(site_id, x3);
     if (const ProgrammedBurn* burn = m.burn()) state.lighting_time = burn->lighting_time(x3);
     if (site.radial_layer == 0) innermost.push_back(scene.particles.size());
-    const double h = smoothing_factor_of(scene.numerics[index], scene.settings) *
-                     std::pow(site.volume, 1.0 / dim);
+    const double h = factor * std::pow(site.volume, 1.0 / dim);
     scene.particles.add(site.position, Vec<dim>::Zero(), rho * site.volume, rho,
-                        m.initial_specific_internal_energy(), h, index, role, id++, state);
+                        m.initial_specific_internal_energy(), h, index, role, site_id, state);
   }
+  scene.filtered = static_cast<bool>(keep);
   return innermost;
 }
 
@@ -151,7 +156,7 @@ std::function<bool(const Vec<3>&, const Vec<3>&, double)> products_out_of_reach(
 
 }  // namespace
 
-Scene<3> build_ring(const Parameters& parameters) {
+Scene<3> build_ring(const Parameters& parameters, const ParticleFilter<3>& keep) {
   const ringfrag::RingDimensions d = read_ring_dimensions(parameters);
   // Point initiation on the axis at the free end of the 45 mm extension (REFERENCE.md section 1).
   const Parameters p = with_default_detonation_point(
@@ -168,9 +173,9 @@ Scene<3> build_ring(const Parameters& parameters) {
       d.inner_radius,
       {-d.charge_extension_left, 0.0, d.height, d.height + d.charge_extension_right}};
   std::uint64_t id = 0;
-  add_sites(s, layout_sites<3>(steel, layout, dx, 0), 0, Role::ring, id);
+  add_sites(s, layout_sites<3>(steel, layout, dx, 0), 0, Role::ring, id, keep);
   const ChargeSpacing spacing = read_charge_spacing(p);
-  add_sites(s, charge_sites<3>(charge, layout, dx, spacing), 1, Role::explosive, id);
+  add_sites(s, charge_sites<3>(charge, layout, dx, spacing), 1, Role::explosive, id, keep);
   // Far-away products no longer act on the ring: remove them (domain box, case parameters).
   const Scope ring(p, "ring");
   const double radius = ring.get({"domain radius", 4.0 * d.outer_radius, 1e-3, 100, "m",
@@ -193,7 +198,7 @@ Scene<3> build_ring(const Parameters& parameters) {
   return s;
 }
 
-Scene<3> build_ring_pressure(const Parameters& parameters) {
+Scene<3> build_ring_pressure(const Parameters& parameters, const ParticleFilter<3>& keep) {
   // The same formulation as the ring on its charge, so the two loadings compare like for like.
   const Parameters p = with_ring_numerics(parameters);
   const ringfrag::RingDimensions d = read_ring_dimensions(p);
@@ -210,15 +215,22 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   // (its cells tile the annulus), so each section's acceleration F / M is the real ring's and
   // the load needs no rescaling (before the layouts of issue 13 the cubic lattice's ring was
   // 3.3 % light at dx = 1.5 mm and the load was scaled by the mass ratio to hide it).
-  const std::vector<std::size_t> surface =
-      add_sites(s, layout_sites<3>(steel, read_layout(p), dx, 0), 0, Role::ring, id);
-  if (surface.empty()) throw InputError("ring pressure: no particle on the bore (dx too large?)");
-  Particles<3>& q = s.particles;
+  const std::vector<Site<3>> sites = layout_sites<3>(steel, read_layout(p), dx, 0);
+  const std::vector<std::size_t> surface = add_sites(s, sites, 0, Role::ring, id, keep);
+  // The layer's sums over all its sites, on every rank (a rank holds only its share of them).
+  const double rho = s.materials[0]->reference_density();
   double radius_sum = 0, surface_volume = 0;
-  for (std::size_t a : surface) {
-    radius_sum += std::hypot(q.position[a][0], q.position[a][1]);
-    surface_volume += q.mass[a] / q.density[a];
+  std::size_t surface_sites = 0;
+  for (const Site<3>& site : sites) {
+    if (site.radial_layer != 0) continue;
+    radius_sum += std::hypot(site.position[0], site.position[1]);
+    surface_volume += rho * site.volume / rho;  // m / rho of its particle, to the bit
+    ++surface_sites;
   }
+  if (surface_sites == 0) {
+    throw InputError("ring pressure: no particle on the bore (dx too large?)");
+  }
+  Particles<3>& q = s.particles;
   const double bore_area = 2.0 * 3.14159265358979323846 * d.inner_radius * d.height;
   for (std::size_t a : surface) {
     const double r = std::hypot(q.position[a][0], q.position[a][1]);
@@ -229,7 +241,7 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   // analytic one the bore's initial radius is the surface layer's mean radius, so that V = 1 at
   // t = 0 on average (the layer's particles sit between ri and ri + dx).
   const std::shared_ptr<const BoreLoading> bore =
-      make_bore_pressure(Scope(p, "bore"), radius_sum / surface.size(), -d.charge_extension_left);
+      make_bore_pressure(Scope(p, "bore"), radius_sum / surface_sites, -d.charge_extension_left);
   if (make_end_pressure(Scope(p, "bore")).lower) {
     throw InputError(
         "ring pressure: 'bore/end loading = table' (the recorded load on the end faces) is "
@@ -239,7 +251,7 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   // The pressure pushes on each bore section's current circumference over its initial height
   // (the loading has no axial flow of the products): a particle's share of the loaded area
   // grows as r / r0, exactly as the FE model's bore faces (fem/model.cpp, bore_load).
-  const double r0 = radius_sum / surface.size();
+  const double r0 = radius_sum / surface_sites;
   s.boundaries.surface_pressure = [bore, r0](double t, const Vec<3>& x) {
     const double r = std::hypot(x[0], x[1]);
     return bore->pressure(t, x[2], r) * (r / r0);
@@ -265,7 +277,7 @@ Scene<3> build_ring_pressure(const Parameters& parameters) {
   return s;
 }
 
-Scene<2> build_gurney(const Parameters& parameters) {
+Scene<2> build_gurney(const Parameters& parameters, const ParticleFilter<2>& keep) {
   const ringfrag::RingDimensions d = read_ring_dimensions(parameters);
   // Line initiation on the axis of the infinitely long cylinder: the centre of the section.
   const Parameters p = with_default_detonation_point(parameters, "0, 0, 0");
@@ -276,9 +288,9 @@ Scene<2> build_gurney(const Parameters& parameters) {
   const LayoutChoice layout = read_layout(p);
   std::uint64_t id = 0;
   add_sites(s, layout_sites<2>({d.inner_radius, d.outer_radius, {}}, layout, dx, 0), 0, Role::ring,
-            id);
+            id, keep);
   add_sites(s, charge_sites<2>({0.0, d.inner_radius, {}}, layout, dx, read_charge_spacing(p)), 1,
-            Role::explosive, id);
+            Role::explosive, id, keep);
   const double radius = 5.0 * d.outer_radius;
   s.boundaries.domain_lower = Vec<2>(-radius, -radius);
   s.boundaries.domain_upper = Vec<2>(radius, radius);

@@ -19,7 +19,7 @@
 
 namespace ringfrag::sph {
 
-Scene<2> build_noh(const Parameters& parameters) {
+Scene<2> build_noh(const Parameters& parameters, const ParticleFilter<2>&) {
   const char* source = "Noh 1987, J. Comput. Phys. 72, 78";
   Parameters p = parameters;
   set_default(p, "gas/eos", "ideal gas");

@@ -30,7 +30,7 @@ void add_slab(Scene<1>& scene, int index, Role role, double lower, double upper,
 // smoothed over a width w = dx_right / 2 (rho and p follow 1 / (1 + exp(x / w))): a sharp jump in
 // density between particles of very different h leaves a few particles with a spurious
 // pressure blip at the contact (Price 2008 smooths likewise).
-Scene<1> build_sod(const Parameters& p) {
+Scene<1> build_sod(const Parameters& p, const ParticleFilter<1>&) {
   Scene<1> s = start_scene<1>("sod", p, 2.5e-3, 0.2);
   const double dx = s.settings.particle_spacing;
   require_particle_memory(1.0 / dx, dx);  // the tube is 1 m long, the right side less dense
@@ -71,7 +71,7 @@ Scene<1> build_sod(const Parameters& p) {
 }
 
 // Two steel plates of thickness T meet at x = 0 with velocities +v/2 and -v/2.
-Scene<1> build_plate_impact(const Parameters& p) {
+Scene<1> build_plate_impact(const Parameters& p, const ParticleFilter<1>&) {
   Scene<1> s = start_scene<1>("plate impact", p, 0.05e-3, 1.0e-6);
   const double dx = s.settings.particle_spacing;
   const double thickness = p.get_double_in("plate impact/thickness", 10e-3, 1e-6, 10);
@@ -85,7 +85,7 @@ Scene<1> build_plate_impact(const Parameters& p) {
 }
 
 // A Composition B column [0, L) lit at x = 0 (programmed burn), free ends.
-Scene<1> build_detonation(const Parameters& p) {
+Scene<1> build_detonation(const Parameters& p, const ParticleFilter<1>&) {
   Scene<1> s = start_scene<1>("detonation", p, 0.5e-3, 10e-6);
   const double dx = s.settings.particle_spacing;
   const double length = p.get_double_in("detonation/length", 0.1, 1e-4, 10);

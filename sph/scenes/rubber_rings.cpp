@@ -20,7 +20,7 @@
 
 namespace ringfrag::sph {
 
-Scene<2> build_rubber_rings(const Parameters& parameters) {
+Scene<2> build_rubber_rings(const Parameters& parameters, const ParticleFilter<2>&) {
   const char* source = "Gray, Monaghan & Swift 2001";
   Parameters p = parameters;
   const Scope rings(p, "rubber rings");

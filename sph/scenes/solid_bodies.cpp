@@ -47,7 +47,7 @@ double cantilever_mode(double x, double k, double length) {
 
 }  // namespace
 
-Scene<2> build_oscillating_plate(const Parameters& parameters) {
+Scene<2> build_oscillating_plate(const Parameters& parameters, const ParticleFilter<2>&) {
   const char* source = "Gray, Monaghan & Swift 2001";
   Parameters p = parameters;
   const Scope geometry(p, "oscillating plate");
@@ -118,7 +118,7 @@ Scene<2> build_oscillating_plate(const Parameters& parameters) {
   return s;
 }
 
-Scene<3> build_taylor_bar(const Parameters& parameters) {
+Scene<3> build_taylor_bar(const Parameters& parameters, const ParticleFilter<3>&) {
   const char* source = "Johnson & Cook 1983 cylinder impact test (4340, Rc 30)";
   Parameters p = parameters;
   // The scene's material: 4340 with the Johnson & Cook 1983 constants; no damage, the scene

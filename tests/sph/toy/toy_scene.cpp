@@ -11,7 +11,7 @@
 namespace ringfrag::sph {
 namespace {
 
-Scene<1> build_toy_column(const Parameters& p) {
+Scene<1> build_toy_column(const Parameters& p, const ParticleFilter<1>&) {
   Scene<1> s = start_scene<1>("toy stretching column", p, 2e-3, 10e-6);
   const double dx = s.settings.particle_spacing;
   const double length = p.get_double_in("toy column/length", 0.2, 1e-3, 10);       // [m]
