@@ -89,6 +89,33 @@ std::string earlier_checkpoint_advice(const fs::path& path) {
          " does not exist): rerun the case from the start";
 }
 
+/// Section `rank` from `in`, positioned after the header; checked against its checksum.
+std::string read_section(std::ifstream& in, const fs::path& path, const Header& h, unsigned rank,
+                         const std::string& name) {
+  // Only this rank's section is read: a seek past the ones before it (64-bit offsets), and its
+  // extent checked against the file first, so a truncated file is not read into memory.
+  std::error_code unknown;
+  const std::uint64_t file_size = fs::file_size(path, unknown);
+  std::uint64_t offset = static_cast<std::uint64_t>(in.tellg());
+  for (unsigned r = 0; r <= rank && !unknown; ++r) {  // no sum that could wrap around
+    if (offset > file_size || h.sizes[r] > file_size - offset) {
+      throw InputError(name + " is truncated (in the section of rank " + std::to_string(rank) +
+                       " or before it)");
+    }
+    if (r < rank) offset += h.sizes[r];
+  }
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::string section(h.sizes[rank], '\0');
+  in.read(section.data(), static_cast<std::streamsize>(section.size()));
+  if (!in)
+    throw InputError(name + " is truncated (in the section of rank " + std::to_string(rank) + ")");
+  if (fnv1a(section.data(), section.size()) != h.checksums[rank]) {
+    throw InputError(name + " is damaged: the checksum of rank " + std::to_string(rank) +
+                     "'s section does not match; " + earlier_checkpoint_advice(path));
+  }
+  return section;
+}
+
 }  // namespace
 
 CheckpointIdentity checkpoint_identity(const std::string& solver,
@@ -133,33 +160,46 @@ fs::path previous_checkpoint(const fs::path& path) {
   return path.parent_path() / (path.stem().string() + ".previous" + path.extension().string());
 }
 
-void write_checkpoint(const fs::path& path, const CheckpointIdentity& identity,
-                      const std::vector<std::string>& sections) {
+std::uint64_t section_checksum(const char* data, std::size_t size) { return fnv1a(data, size); }
+
+std::string checkpoint_preamble(const CheckpointIdentity& identity,
+                                const std::vector<std::uint64_t>& sizes,
+                                const std::vector<std::uint64_t>& checksums) {
   Header h;
   h.solver = identity.solver;
   h.hash = parameter_hash(identity.parameters);
   h.parameters = identity.parameters;
-  h.ranks = static_cast<std::uint32_t>(sections.size());
-  for (const std::string& s : sections) {
-    h.sizes.push_back(s.size());
-    h.checksums.push_back(fnv1a(s.data(), s.size()));
-  }
+  h.ranks = static_cast<std::uint32_t>(sizes.size());
+  h.sizes = sizes;
+  h.checksums = checksums;
   Archive header = Archive::saving();
   transfer(header, h);
   const std::uint64_t header_length = header.bytes().size();
   const std::uint32_t format = kCheckpointFormat;
+  std::string preamble(kMagic, kMagicLength);
+  preamble.append(reinterpret_cast<const char*>(&format), sizeof format);
+  preamble.append(reinterpret_cast<const char*>(&header_length), sizeof header_length);
+  return preamble + header.bytes();
+}
 
-  const fs::path temporary = path.string() + ".tmp";
+fs::path temporary_checkpoint(const fs::path& path) { return path.string() + ".tmp"; }
+
+void write_checkpoint(const fs::path& path, const CheckpointIdentity& identity,
+                      const std::vector<std::string>& sections) {
+  std::vector<std::uint64_t> sizes, checksums;
+  for (const std::string& s : sections) {
+    sizes.push_back(s.size());
+    checksums.push_back(section_checksum(s.data(), s.size()));
+  }
+  const std::string preamble = checkpoint_preamble(identity, sizes, checksums);
+  const fs::path temporary = temporary_checkpoint(path);
   int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) {
     throw OutputError("checkpoint: cannot create '" + temporary.string() +
                       "': " + std::strerror(errno));
   }
   try {
-    write_all(fd, kMagic, kMagicLength, temporary);
-    write_all(fd, reinterpret_cast<const char*>(&format), sizeof format, temporary);
-    write_all(fd, reinterpret_cast<const char*>(&header_length), sizeof header_length, temporary);
-    write_all(fd, header.bytes().data(), header.bytes().size(), temporary);
+    write_all(fd, preamble.data(), preamble.size(), temporary);
     for (const std::string& s : sections) write_all(fd, s.data(), s.size(), temporary);
     if (::fsync(fd) != 0) {
       throw OutputError("checkpoint: cannot flush '" + temporary.string() +
@@ -176,6 +216,11 @@ void write_checkpoint(const fs::path& path, const CheckpointIdentity& identity,
     fs::remove(temporary, ignored);
     throw;
   }
+  replace_checkpoint(path);
+}
+
+void replace_checkpoint(const fs::path& path) {
+  const fs::path temporary = temporary_checkpoint(path);
   // Keep the checkpoint being replaced (a hard link: `path` itself never goes missing), then
   // replace it in one rename.
   if (fs::exists(path)) {
@@ -194,6 +239,8 @@ void write_checkpoint(const fs::path& path, const CheckpointIdentity& identity,
   std::error_code renamed;
   fs::rename(temporary, path, renamed);
   if (renamed) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
     throw OutputError("checkpoint: cannot rename '" + temporary.string() + "' to '" +
                       path.string() + "': " + renamed.message());
   }
@@ -247,18 +294,7 @@ std::string read_checkpoint(const fs::path& path, const CheckpointIdentity& expe
                      " MPI rank(s); restart it on " + std::to_string(h.ranks) + ", not " +
                      std::to_string(expected.ranks));
   }
-  std::uint64_t offset = 0;
-  for (unsigned r = 0; r < rank; ++r) offset += h.sizes[r];
-  in.seekg(static_cast<std::streamoff>(offset), std::ios::cur);
-  std::string section(h.sizes[rank], '\0');
-  in.read(section.data(), static_cast<std::streamsize>(section.size()));
-  if (!in)
-    throw InputError(name + " is truncated (in the section of rank " + std::to_string(rank) + ")");
-  if (fnv1a(section.data(), section.size()) != h.checksums[rank]) {
-    throw InputError(name + " is damaged: the checksum of rank " + std::to_string(rank) +
-                     "'s section does not match; " + earlier_checkpoint_advice(path));
-  }
-  return section;
+  return read_section(in, path, h, rank, name);
 }
 
 }  // namespace ringfrag

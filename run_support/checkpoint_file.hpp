@@ -67,11 +67,29 @@ void add_checkpoint_entries(JsonObject& summary, const std::string& restarted_fr
 /// FNV-1a 64 of "key=value\n" over the entries in order.
 std::uint64_t parameter_hash(const std::map<std::string, std::string>& parameters);
 
-/// Writes `sections` (one per rank) to `path` atomically: into PATH.tmp, flushed to disk, then
-/// renamed over `path`, so `path` is always a complete checkpoint. The checkpoint it replaces
-/// is kept as previous_checkpoint(path).
+/// Writes `sections` (one per rank) to `path` atomically: into temporary_checkpoint(path),
+/// flushed to disk, then replace_checkpoint(path), so `path` is always a complete checkpoint.
+/// The checkpoint it replaces is kept as previous_checkpoint(path). One process writes the
+/// whole file (the FE model, and SPH on one rank); SPH on several ranks writes the same bytes
+/// with every rank writing its own section (sph/parallel/checkpoint_io.hpp).
 void write_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& identity,
                       const std::vector<std::string>& sections);
+
+/// The pieces of write_checkpoint for a writer that writes the sections itself.
+/// FNV-1a 64 of a section: its checksum in the header.
+std::uint64_t section_checksum(const char* data, std::size_t size);
+/// Everything before the sections (file type, format version, header length, header) for
+/// sections of these sizes and checksums, in rank order (one rank each).
+std::string checkpoint_preamble(const CheckpointIdentity& identity,
+                                const std::vector<std::uint64_t>& sizes,
+                                const std::vector<std::uint64_t>& checksums);
+/// PATH.tmp: where the checkpoint for `path` is written before it replaces `path`.
+std::filesystem::path temporary_checkpoint(const std::filesystem::path& path);
+/// Makes the complete temporary_checkpoint(path), already flushed to disk, the checkpoint at
+/// `path` in one rename, after keeping the one it replaces as previous_checkpoint(path) (a
+/// hard link, so `path` never goes missing). OutputError (the temporary removed, `path` and
+/// the previous checkpoint as they were) if that fails.
+void replace_checkpoint(const std::filesystem::path& path);
 
 /// Section `rank` of the checkpoint at `path`, after checking it against `expected`.
 std::string read_checkpoint(const std::filesystem::path& path, const CheckpointIdentity& expected,

@@ -55,6 +55,7 @@ add_library(ringfrag_sph_archive STATIC
   scenes/noh.cpp
   scenes/rubber_rings.cpp
   parallel/ranks.cpp
+  parallel/checkpoint_io.cpp
   parallel/rcb_partition.cpp
   parallel/domain_decomposition.cpp
   parallel/distributed_fragments.cpp)

@@ -7,6 +7,7 @@
 #include "run_support/checkpoint_archive.hpp"
 #include "run_support/material_state_archive.hpp"
 #include "sph/output/snapshot_writer.hpp"
+#include "sph/parallel/checkpoint_io.hpp"
 #include "sph/parallel/domain_decomposition.hpp"
 #include "sph/parallel/rcb_partition.hpp"
 
@@ -162,36 +163,6 @@ void transfer_run(Archive& a, Simulation<dim>& simulation, const DriverTransfer&
   driver(a);
 }
 
-/// Runs `f` on every rank. On several ranks an exception on any of them is raised on all of
-/// them, as an InputError with the message of the lowest such rank, so that none is left
-/// waiting in the next collective call.
-void on_every_rank(const Ranks& ranks, const std::function<void()>& f) {
-  if (!ranks.distributed()) {
-    f();
-    return;
-  }
-  std::string error;
-  try {
-    f();
-  } catch (const std::exception& e) {
-    error = std::string(e.what()).empty() ? "checkpoint: failed" : e.what();
-  }
-  if (!ranks.any(!error.empty())) return;
-  std::vector<int> sizes;
-  const std::vector<char> all = ranks.gather(std::vector<char>(error.begin(), error.end()), sizes);
-  std::vector<char> first;
-  std::size_t offset = 0;
-  for (int size : sizes) {  // rank 0 only: the first rank's message
-    if (size > 0) {
-      first.assign(all.begin() + offset, all.begin() + offset + size);
-      break;
-    }
-    offset += static_cast<std::size_t>(size);
-  }
-  ranks.broadcast(first);
-  throw InputError(std::string(first.begin(), first.end()));
-}
-
 }  // namespace
 
 template <int dim>
@@ -205,21 +176,9 @@ std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
     write_checkpoint(path, identity, {a.bytes()});
     return {a.bytes().size()};
   }
-  // Gathered on rank 0, which writes the file (docs/checkpoint.md: why not a collective write).
-  std::vector<int> sizes;
-  const std::vector<char> all =
-      ranks.gather(std::vector<char>(a.bytes().begin(), a.bytes().end()), sizes);
-  on_every_rank(ranks, [&]() {
-    if (!ranks.root()) return;
-    std::vector<std::string> sections;
-    std::size_t offset = 0;
-    for (int size : sizes) {
-      sections.emplace_back(all.data() + offset, static_cast<std::size_t>(size));
-      offset += static_cast<std::size_t>(size);
-    }
-    write_checkpoint(path, identity, sections);
-  });
-  if (!ranks.root()) return {a.bytes().size()};
+  // Every rank writes its own section into the one file (docs/checkpoint.md, "Write path").
+  const std::vector<std::uint64_t> sizes =
+      write_checkpoint_in_parallel(path, identity, a.bytes(), ranks);
   return std::vector<std::size_t>(sizes.begin(), sizes.end());
 }
 

@@ -13,9 +13,10 @@
 // A distributed run (several MPI ranks) stores one section per rank: that rank's particles
 // (its real ones, the other ranks' copies it holds and its boundary ghosts), its search state,
 // its load-balance weights, its remote-ghost lists and the RCB cuts (Zoltan's serialisation),
-// and the driver's state. Rank 0 gathers the sections and writes the one file; on a restart
-// every rank reads its own section. Both are collective: every rank calls them at the same
-// step, and an error on one rank (a damaged section, a failed write) is raised on all.
+// and the driver's state. Every rank writes its own section into the one file (MPI-IO,
+// sph/parallel/checkpoint_io.hpp) and on a restart reads only the header and its own section.
+// Both are collective: every rank calls them at the same step, and an error on one rank (a
+// damaged section, a failed write) is raised on all.
 #pragma once
 
 #include <filesystem>
@@ -33,9 +34,8 @@ namespace ringfrag::sph {
 /// or restored through the archive in one fixed order.
 using DriverTransfer = std::function<void(Archive&)>;
 
-/// Writes the checkpoint atomically (the one it replaces is kept, checkpoint_file.hpp): every
-/// rank's section, gathered on rank 0, which writes the file. Returns the sections' sizes in
-/// rank order [bytes] (on rank 0; this rank's on the others).
+/// Writes the checkpoint atomically (the one it replaces is kept, checkpoint_file.hpp), each
+/// rank its own section. Returns the sections' sizes in rank order [bytes].
 template <int dim>
 std::vector<std::size_t> save_checkpoint(const std::filesystem::path& path,
                                          const CheckpointIdentity& identity,

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "shared_materials/parameters.hpp"
+
 namespace ringfrag::sph {
 namespace {
 
@@ -95,6 +97,13 @@ std::uint64_t Ranks::sum(std::uint64_t value) const {
   Waiting waiting(wait_seconds_);
   if (distributed()) {
     MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  }
+  return value;
+}
+std::uint64_t Ranks::max(std::uint64_t value) const {
+  Waiting waiting(wait_seconds_);
+  if (distributed()) {
+    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
   }
   return value;
 }
@@ -204,6 +213,15 @@ std::vector<char> Ranks::scatter(const std::vector<char>& all, const std::vector
   return local;
 }
 
+std::vector<std::uint64_t> Ranks::all_gather(const std::vector<std::uint64_t>& local) const {
+  Waiting waiting(wait_seconds_);
+  if (!distributed()) return local;
+  std::vector<std::uint64_t> all(local.size() * static_cast<std::size_t>(size_));
+  MPI_Allgather(local.data(), checked_count(local.size()), MPI_UINT64_T, all.data(),
+                checked_count(local.size()), MPI_UINT64_T, MPI_COMM_WORLD);
+  return all;
+}
+
 void Ranks::broadcast(std::vector<char>& bytes) const {
   Waiting waiting(wait_seconds_);
   if (!distributed()) return;
@@ -216,6 +234,38 @@ void Ranks::broadcast(std::vector<char>& bytes) const {
 void Ranks::abort(int code) const {
   if (distributed()) MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);
+}
+
+void on_every_rank(const Ranks& ranks, const std::function<void()>& f) {
+  if (!ranks.distributed()) {
+    f();
+    return;
+  }
+  // The message, after a first character saying the kind: 'O' an OutputError, 'I' any other.
+  std::string error;
+  try {
+    f();
+  } catch (const OutputError& e) {
+    error = std::string("O") + (*e.what() ? e.what() : "failed (no message)");
+  } catch (const std::exception& e) {
+    error = std::string("I") + (*e.what() ? e.what() : "failed (no message)");
+  }
+  if (!ranks.any(!error.empty())) return;
+  std::vector<int> sizes;
+  const std::vector<char> all = ranks.gather(std::vector<char>(error.begin(), error.end()), sizes);
+  std::vector<char> first;
+  std::size_t offset = 0;
+  for (int size : sizes) {  // rank 0 only: the first rank's message
+    if (size > 0) {
+      first.assign(all.begin() + offset, all.begin() + offset + size);
+      break;
+    }
+    offset += static_cast<std::size_t>(size);
+  }
+  ranks.broadcast(first);
+  const std::string message(first.begin() + 1, first.end());
+  if (first.front() == 'O') throw OutputError(message);
+  throw InputError(message);
 }
 
 }  // namespace ringfrag::sph

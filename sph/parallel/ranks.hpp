@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace ringfrag::sph {
@@ -28,6 +29,7 @@ class Ranks {
   double max(double value) const;
   double min(double value) const;
   std::uint64_t sum(std::uint64_t value) const;
+  std::uint64_t max(std::uint64_t value) const;
   bool any(bool value) const;
   /// Sum of `value` over the ranks below this one.
   std::uint64_t exclusive_prefix_sum(std::uint64_t value) const;
@@ -47,6 +49,9 @@ class Ranks {
   /// The inverse of gather: rank 0's `all` cut by `sizes`, piece r to rank r.
   std::vector<char> scatter(const std::vector<char>& all, const std::vector<int>& sizes,
                             int local_size) const;
+  /// Every rank's `local` (the same count on every rank), concatenated in rank order, on
+  /// every rank.
+  std::vector<std::uint64_t> all_gather(const std::vector<std::uint64_t>& local) const;
   /// Rank 0's bytes to every rank.
   void broadcast(std::vector<char>& bytes) const;
 
@@ -62,5 +67,11 @@ class Ranks {
   int rank_ = 0, size_ = 1;
   mutable double wait_seconds_ = 0;
 };
+
+/// Runs `f` on every rank. On several ranks an exception on any of them is raised on all of
+/// them with the message of the lowest such rank, so that none is left waiting in the next
+/// collective call: as an OutputError if that rank's was one (a write failed: exit status 4),
+/// else as an InputError. Collective.
+void on_every_rank(const Ranks& ranks, const std::function<void()>& f);
 
 }  // namespace ringfrag::sph

@@ -166,6 +166,28 @@ TEST_F(CheckpointFileTest, ACheckpointOfAnotherRunIsRefusedNamingWhy) {
   EXPECT_NE(refusal(identity).find("not a RingFrag checkpoint"), std::string::npos);
 }
 
+TEST_F(CheckpointFileTest, SectionsLongerThanTheFileAreRefusedBeforeReading) {
+  // A header claiming sections of 2^60 bytes (and 2^64 - 1: the sum wraps around): refused as
+  // truncated from the file's size, not read into (or allocated in) memory.
+  for (std::uint64_t huge : {std::uint64_t(1) << 60, ~std::uint64_t(0)}) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        << checkpoint_preamble(identity, {huge, 2}, {0, section_checksum("ab", 2)}) << "ab";
+    for (unsigned rank : {0u, 1u}) {
+      EXPECT_NE(test::error_message([&] {
+                  read_checkpoint(path, identity, rank);
+                }).find("is truncated (in the section of rank " + std::to_string(rank)),
+                std::string::npos);
+    }
+  }
+  // The preamble and the sections are the serial writer's file.
+  write_checkpoint(path, identity, {"a", "bc"});
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(bytes, checkpoint_preamble(identity, {1, 2},
+                                       {section_checksum("a", 1), section_checksum("bc", 2)}) +
+                       "abc");
+}
+
 TEST(CheckpointSchedule, MultiplesOfTheIntervalAtTheStepsPastThem) {
   EXPECT_TRUE(std::isinf(next_checkpoint_time(0.0, 1.0)));
   EXPECT_DOUBLE_EQ(next_checkpoint_time(0.1, 0.0), 0.1);
