@@ -17,7 +17,8 @@ one thread each, "load imbalance limit = 1"), checkpoints every 2.5 us (at 2.5, 
    each section's FNV-1a 64 (computed here) its header checksum;
 3. restarted from each of the two (still with 4,096-byte calls: the restart from the previous
    one writes the 10 us checkpoint again) to the end: history, fragments, fragment count, bore
-   pressure, summary physics and the exchange counters byte for byte the uninterrupted run's.
+   pressure, failures, tracers, ring load and end pressures, summary physics and the exchange
+   counters byte for byte the uninterrupted run's.
 """
 import json
 import os
@@ -33,6 +34,9 @@ from sph_check import finish  # noqa: E402
 from check_restart import EVERY, EXCHANGE, OUTPUTS, PHYSICS, RANKS, command  # noqa: E402
 
 CHUNK = 4096
+# restart_2_ranks' outputs and the ring's other text outputs
+FILES = OUTPUTS + ["failures.csv", "tracers.csv", "ring_load.csv", "end_pressure_lower.csv",
+                   "end_pressure_upper.csv"]
 CHUNKED_ENV = dict(MPI_ENV, RINGFRAG_CHECKPOINT_CHUNK_BYTES=str(CHUNK))
 
 
@@ -88,7 +92,7 @@ def main():
     (chunked / "checkpoint.bin.tmp").write_bytes(os.urandom(8 << 20))
     log = run(command(exe, source, chunked, RANKS, *EVERY), env=CHUNKED_ENV).stderr
     print(f"chunked run: checkpoints at steps {checkpoint_steps(log)}")
-    compare(reference, chunked, OUTPUTS, ["n_steps", "energy_error_rel", "n_fragments"],
+    compare(reference, chunked, FILES, ["n_steps", "energy_error_rel", "n_fragments"],
             "run writing chunked checkpoints", failures)
     if (chunked / "checkpoint.bin.tmp").exists():
         failures.append("the stale checkpoint.bin.tmp is still there")
@@ -100,7 +104,7 @@ def main():
         restarted = work / f"from_{name}"
         run(command(exe, source, restarted, RANKS, *EVERY, "--restart", str(checkpoint)),
             env=CHUNKED_ENV)
-        compare(reference, restarted, OUTPUTS, PHYSICS, f"restart from the {name} checkpoint",
+        compare(reference, restarted, FILES, PHYSICS, f"restart from the {name} checkpoint",
                 failures)
         final = json.loads((restarted / "summary.json").read_text())
         differing = [k for k in EXCHANGE if ref["exchange"][k] != final["exchange"][k]]
