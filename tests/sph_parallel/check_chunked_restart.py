@@ -20,9 +20,7 @@ one thread each, "load imbalance limit = 1"), checkpoints every 2.5 us (at 2.5, 
    pressure, failures, tracers, ring load and end pressures, summary physics and the exchange
    counters byte for byte the uninterrupted run's.
 """
-import json
 import os
-import shutil
 import struct
 import sys
 from pathlib import Path
@@ -31,7 +29,8 @@ from pathlib import Path
 sys.path.insert(1, str(Path(__file__).resolve().parent.parent / "sph"))
 from restart_check import MPI_ENV, checkpoint_steps, compare, run  # noqa: E402
 from sph_check import finish  # noqa: E402
-from check_restart import EVERY, EXCHANGE, OUTPUTS, PHYSICS, RANKS, command  # noqa: E402
+from check_restart import (EVERY, EXCHANGE, OUTPUTS, PHYSICS, RANKS, command,  # noqa: E402
+                           reference_run, summary)
 
 CHUNK = 4096
 # restart_2_ranks' outputs and the ring's other text outputs
@@ -78,14 +77,8 @@ def check_file(path, failures):
 
 
 def main():
-    exe, source, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
+    exe, source, work, reference, ref = reference_run(sys.argv)
     failures = []
-
-    reference = work / "reference"
-    run(command(exe, source, reference, RANKS), env=MPI_ENV)
-    ref = json.loads((reference / "summary.json").read_text())
 
     chunked = work / "chunked"
     chunked.mkdir()
@@ -106,7 +99,7 @@ def main():
             env=CHUNKED_ENV)
         compare(reference, restarted, FILES, PHYSICS, f"restart from the {name} checkpoint",
                 failures)
-        final = json.loads((restarted / "summary.json").read_text())
+        final = summary(restarted)
         differing = [k for k in EXCHANGE if ref["exchange"][k] != final["exchange"][k]]
         if differing:
             failures.append(f"restart from the {name} checkpoint: exchange counters {differing} "

@@ -64,15 +64,20 @@ def summary(directory):
     return json.loads((directory / "summary.json").read_text())
 
 
-def main():
-    exe, source, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+def reference_run(argv):
+    """The command line's EXE, SOURCE_DIR and WORK_DIR (emptied), and the uninterrupted 2-rank
+    run without checkpoints in WORK_DIR/reference with its summary."""
+    exe, source, work = argv[1], Path(argv[2]), Path(argv[3])
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
-    failures = []
-
     reference = work / "reference"
     run(command(exe, source, reference, RANKS), env=MPI_ENV)
-    ref = summary(reference)
+    return exe, source, work, reference, summary(reference)
+
+
+def main():
+    exe, source, work, reference, ref = reference_run(sys.argv)
+    failures = []
 
     chain = work / "chain"
     code = start_and_stop(command(exe, source, chain, RANKS, *EVERY), work / "chain_1.log",
