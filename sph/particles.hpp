@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "shared_materials/material_state.hpp"
@@ -135,12 +136,17 @@ struct Particles {
   void copy(std::size_t from, std::size_t to) { copy_from(*this, from, to); }
 
   /// Reorders the real particles: new slot k holds old particle order[k] (cell sorting).
+  /// One field at a time, each into an array of the old one's capacity: a copy of the whole set
+  /// would double the particles' memory for the moment, and a tight array would be
+  /// reallocated by the ghosts appended next (every rebuild of a distributed run migrates).
   void permute(const std::vector<std::size_t>& order) {
-    Particles<dim> sorted;
-    sorted.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) sorted.copy_from(*this, order[k], k);
-    sorted.n_real = order.size();
-    *this = std::move(sorted);
+    for_each_field([&order](auto& field) {
+      std::remove_reference_t<decltype(field)> sorted;
+      sorted.reserve(std::max(field.capacity(), order.size()));
+      for (std::size_t i : order) sorted.push_back(field[i]);
+      field.swap(sorted);
+    });
+    n_real = order.size();
   }
 
   void resize(std::size_t n) {

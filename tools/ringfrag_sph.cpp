@@ -1,7 +1,6 @@
 // ringfrag-sph: the SPH production solver (see sph/run.hpp for its outputs). Runs on one or
 // more MPI ranks (mpirun -np R ringfrag-sph ...; docs/sph.md, "Distributed runs"), each with
 // OpenMP threads; started without mpirun it is one rank.
-#include <malloc.h>
 #include <mpi.h>
 
 #include <cstdlib>
@@ -52,11 +51,6 @@ bool parse(int argc, char** argv, ringfrag::sph::RunOptions& o) {
 
 int main(int argc, char** argv) {
   ringfrag::sph::shorten_openmp_spin_wait(argv);  // may re-execute the program, once
-  // Blocks of 1 MiB and more (the particle fields, the neighbour lists) straight from the
-  // kernel and back to it when freed: under glibc's sliding threshold (up to 32 MiB) they came
-  // from the heap, whose holes, left as the lists were rebuilt and particles migrated, kept a
-  // rank's resident memory 15-25 % above what it used (docs/sph.md, "Distributed runs": Memory).
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   // MPI calls come from the main thread only, outside the OpenMP parallel regions.
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
