@@ -126,6 +126,7 @@ class SphRun {
   void transfer(Archive& a);
   void finish(RunStatus status);
   JsonObject summary();
+  void add_wait_shares(JsonObject& s, double wall) const;
 
   const RunOptions& options_;
   const Ranks& ranks_;
@@ -328,6 +329,22 @@ void SphRun<dim>::finish(RunStatus status) {
   }
 }
 
+/// `mpi_wait_share`: the largest share of the wall time a rank spent inside MPI calls
+/// (transfers, and waiting for the slower ranks: the load imbalance), and each rank's
+/// (`mpi_wait_share_by_rank`, rank order). Collective.
+template <int dim>
+void SphRun<dim>::add_wait_shares(JsonObject& s, double wall) const {
+  std::vector<double> shares(static_cast<std::size_t>(ranks_.size()), 0.0);
+  shares[static_cast<std::size_t>(ranks_.rank())] = wall > 0 ? ranks_.wait_seconds() / wall : 0;
+  ranks_.sum(shares.data(), ranks_.size());
+  std::ostringstream list;
+  list << std::setprecision(4) << '[';
+  for (std::size_t r = 0; r < shares.size(); ++r) list << (r ? ", " : "") << shares[r];
+  list << ']';
+  s.number("mpi_wait_share", *std::max_element(shares.begin(), shares.end()), 4);
+  s.raw("mpi_wait_share_by_rank", list.str());
+}
+
 /// The run's own summary.json entries: what ran, for how long, how fast, with what exchange.
 template <int dim>
 JsonObject SphRun<dim>::summary() {
@@ -356,6 +373,7 @@ JsonObject SphRun<dim>::summary() {
   s.number("particle_steps_per_s", wall > 0 ? particle_steps / wall : 0.0);
   s.number("peak_memory_bytes_per_particle", totals[2] / n_particles_);
   s.integer("threads", thread_count()).integer("ranks", ranks_.size());
+  add_wait_shares(s, wall);
   s.object("profile_s", profile).integer("neighbour_builds", p.neighbour_builds);
   return s.object("exchange", exchanged);
 }

@@ -311,7 +311,10 @@ void Simulation<dim>::rebuild_neighbours() {
   if (decomposition_) {
     for (std::size_t a = 0; a < p_.n_real; ++a) {
       // (the candidates: the selection, and so end(a), comes later in the step)
-      cost_[a] = 1.0 + static_cast<double>(search_.candidates_end(a) - search_.candidates_begin(a));
+      const double candidates = search_.candidates_end(a) - search_.candidates_begin(a);
+      cost_[a] = 1.0 + candidates * (materials_[p_.material[a]]->hardening()
+                                         ? settings_.strength_cost_weight
+                                         : 1.0);
     }
   }
   ++profile_.neighbour_builds;

@@ -150,6 +150,12 @@ struct SimulationSettings {
   /// candidate lists (and ghosts) are rebuilt only when a particle has moved (plus grown its h)
   /// by more than half the skin; 0 rebuilds every step. The neighbours are the same either way.
   double neighbour_skin = 0.15;
+  /// Load balance of a distributed run: the work of one neighbour candidate of a particle with
+  /// strength, in units of a fluid particle's (a particle weighs 1 + this x its candidates).
+  /// Default 1.5, from perf on the default 1:1 ring (docs/sph.md, "Distributed runs": Load
+  /// balance): the steel's solid sums, artificial stress and return mapping cost 1.47 times a
+  /// product's work per candidate.
+  double strength_cost_weight = 1.5;
   /// Apply the artificial stress (Gray et al. 2001) between particles of different materials
   /// too (the study's SPH: every pair); false: within each material only (docs/sph.md, "The
   /// dust: what fails and why").
@@ -409,7 +415,7 @@ class Simulation {
   std::vector<Vec<dim>> ghost_offset_;     ///< per ghost: x_ghost = Q x_real + offset
   bool sort_pending_ = false;
   DomainDecomposition<dim>* decomposition_ = nullptr;  ///< distributed runs only
-  std::vector<double> cost_;  ///< per real particle: 1 + candidate count (load balance weight)
+  std::vector<double> cost_;  ///< per real particle: its load-balance weight (rebuild_neighbours)
   double time_ = 0;
   long steps_ = 0;
   double removed_energy_ = 0, external_work_ = 0;

@@ -156,6 +156,7 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
   s.divergence_correction = parameters.get_bool("divergence correction", false);
   s.momentum_correction = parameters.get_bool("momentum correction", false);
   s.neighbour_skin = parameters.get_double_in("neighbour skin", 0.15, 0.0, 1.0);
+  s.strength_cost_weight = parameters.get_double_in("strength cost weight", 1.5, 0.1, 100.0);
   s.artificial_stress_across_materials =
       parameters.get_bool("artificial stress across materials", true);
   // continuity (Eq. 1) | summation: docs/sph.md, "The gas"
