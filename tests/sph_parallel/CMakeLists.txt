@@ -1,5 +1,5 @@
 # Distributed SPH (issue 6): the same answers on 1 and 2 MPI ranks (check_ranks.py).
-foreach(scene ring bonds sod)
+foreach(scene ring bonds slurm sod)
   add_test(NAME sph_parallel.ranks_${scene}
            COMMAND ${RINGFRAG_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_ranks.py
                    $<TARGET_FILE:ringfrag-sph> ${PROJECT_SOURCE_DIR}

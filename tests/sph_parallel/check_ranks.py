@@ -33,12 +33,19 @@ bonds: the same ring with total-Lagrangian steel (steel/sph/formulation, docs/sp
       every rebuild). Bonds are found per step from the neighbour lists, which reach further for
       stretched particles (also across ranks): history.csv, failures.csv, fragments.csv and
       fragment_count.csv byte-identical in the three runs, some particles failed, mass conserved.
+slurm: the Slurm recipe (scripts/slurm/ring.sbatch, the script docs/sph.md gives) run with
+      `mpirun -np 4` as its launcher on the ring case above (to 100 us), against a 1-rank run
+      of the same: 4 ranks, the scene built rank by rank and the fragments found across four
+      regions (a component's smallest id crosses up to three cuts), so fragments.csv and
+      fragment_count.csv identical byte for byte, the same first failure time, ring mass =
+      fragments + dust, and the ring mass the annulus' exact rho0 pi (ro^2 - ri^2) h.
 sod:  the Sod shock tube (cases/verify_sod.prm, walls at both ends) at dx = 2.5e-3 m on 2 ranks
       against the exact Riemann solution (compare/exact_riemann.py, L1 errors as in
       tests/sph/check_sod.py): L1(density) < 0.02 (the serial run gives 0.0166 here with the
       case's summation density, 0.0177 with the continuity density; check_sod asks 0.006 at
       0.3125 mm), and profile.csv identical to a 1-rank run's.
 """
+import json
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -157,6 +164,48 @@ def bonds(exe, source, work):
     return failures
 
 
+def slurm(exe, source, work):
+    import os  # noqa: PLC0415
+    import shlex  # noqa: PLC0415
+    import subprocess  # noqa: PLC0415
+    case = source / "cases" / "ring_1x1.prm"
+    args = ("--dx", "3e-3", "--end-time", "100e-6", "--set", "ring/charge extension left=12e-3",
+            "--set", "ring/charge extension right=12e-3")
+    one, four = work / "slurm_ranks1", work / "slurm_ranks4"
+    s1 = run(exe, case, one, *args, ranks=1)
+    env = dict(os.environ, RINGFRAG_CASE=str(case), RINGFRAG_OUT=str(four), RINGFRAG_EXE=exe,
+               RINGFRAG_ARGS=shlex.join(args), SLURM_CPUS_PER_TASK="1",
+               RINGFRAG_LAUNCH="mpirun --allow-run-as-root --oversubscribe -np 4")
+    result = subprocess.run(["bash", str(source / "scripts" / "slurm" / "ring.sbatch")],
+                            capture_output=True, text=True, env=env, cwd=source)
+    if result.returncode != 0:
+        return [f"the Slurm recipe exited with {result.returncode}:\n{result.stderr[-2000:]}"]
+    s4 = json.loads((four / "summary.json").read_text())
+    failures = []
+    print(f"1 rank: {s1['n_fragments']} fragments; 4 ranks (Slurm recipe): {s4['n_fragments']} "
+          f"fragments, wall {s4['wall_time_s']:.2f} s, ranks {s4['ranks']}")
+    if s4["ranks"] != 4:
+        failures.append(f"the recipe ran {s4['ranks']} ranks, not 4")
+    if s1["n_fragments"] < 2:
+        failures.append(f"the ring did not break ({s1['n_fragments']} fragment): no test")
+    for name in ("fragments.csv", "fragment_count.csv"):
+        if (one / name).read_bytes() != (four / name).read_bytes():
+            failures.append(f"{name} differs between 1 and 4 ranks")
+    if s1["first_failure_time_s"] != s4["first_failure_time_s"]:
+        failures.append(f"first failure at {s1['first_failure_time_s']} s on 1 rank, "
+                        f"{s4['first_failure_time_s']} s on 4")
+    f = np.genfromtxt(four / "fragments.csv", delimiter=",", names=True)
+    accounted = np.sum(np.atleast_1d(f["mass_kg"])) + s4["dust_mass_kg"]
+    if abs(accounted - s4["ring_mass_kg"]) > 1e-6 * s4["ring_mass_kg"]:  # csv has 10 digits
+        failures.append(f"fragments + dust = {accounted} kg, ring mass {s4['ring_mass_kg']} kg")
+    # The annulus (REFERENCE.md section 1: diameters 38.1 / 57.2 mm, h = 9.5 mm for the 1:1
+    # ring; the study's reference density 7800 kg/m^3, Section 2.7): the cells tile it exactly.
+    exact = 7800 * np.pi * (0.0286**2 - 0.01905**2) * 0.0095
+    if abs(s4["ring_mass_kg"] - exact) > 1e-9 * exact:
+        failures.append(f"ring mass {s4['ring_mass_kg']} kg, the annulus' {exact} kg")
+    return failures
+
+
 def sod(exe, source, work):
     sys.path.insert(0, str(source / "compare"))
     sys.path.insert(0, str(source / "tests" / "sph"))
@@ -180,7 +229,8 @@ def sod(exe, source, work):
 def main():
     exe, source, work, which = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3]), sys.argv[4]
     work.mkdir(parents=True, exist_ok=True)
-    return finish({"ring": ring, "bonds": bonds, "sod": sod}[which](exe, source, work))
+    tests = {"ring": ring, "bonds": bonds, "slurm": slurm, "sod": sod}
+    return finish(tests[which](exe, source, work))
 
 
 if __name__ == "__main__":
