@@ -97,6 +97,7 @@ void Simulation<dim>::distribute(DomainDecomposition<dim>* decomposition) {
         "uses them; run this case on one rank)");
   }
   decomposition_ = decomposition;
+  if (decomposition_) decomposition_->refresh_bond_fields(has_bonds_);
 }
 
 template <int dim>

@@ -25,13 +25,15 @@ void take(const char*& in, T& value) {
 }
 
 /// The fields a remote ghost needs refreshed between rebuilds: what the neighbour selection and
-/// the pair loops read of a neighbour, and what has changed (mass, material, id are fixed).
+/// the pair loops read of a neighbour, and what has changed (mass, material, id are fixed). The
+/// bonds' fields only in a scene with bonds (without, they keep the values of the last full
+/// record, which no one reads: 153 of the 393 bytes of a state refresh).
 template <int dim, class F>
-void for_each_ghost_field(Particles<dim>& p, GhostUpdate changed, F&& f) {
+void for_each_ghost_field(Particles<dim>& p, GhostUpdate changed, bool bonds, F&& f) {
   if (changed != GhostUpdate::state) f(p.position), f(p.velocity), f(p.active);
   if (changed != GhostUpdate::kinematics) {
     f(p.density), f(p.smoothing_length), f(p.sound_speed), f(p.stress), f(p.artificial_stress);
-    f(p.bond_reach), f(p.bonded), f(p.deformation_gradient), f(p.bond_stress);
+    if (bonds) f(p.bond_reach), f(p.bonded), f(p.deformation_gradient), f(p.bond_stress);
     f(p.kernel_correction);
   }
 }
@@ -57,9 +59,9 @@ std::size_t record_bytes(Particles<dim>& p) {
 }
 
 template <int dim>
-std::size_t ghost_update_bytes(Particles<dim>& p, GhostUpdate changed) {
+std::size_t ghost_update_bytes(Particles<dim>& p, GhostUpdate changed, bool bonds) {
   std::size_t bytes = 0;
-  for_each_ghost_field(p, changed, [&](auto& field) {
+  for_each_ghost_field(p, changed, bonds, [&](auto& field) {
     bytes += sizeof(typename std::remove_reference_t<decltype(field)>::value_type);
   });
   return bytes;
@@ -265,14 +267,14 @@ void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
   }
   const auto start = Clock::now();
   const int size = ranks_.size(), rank = ranks_.rank();
-  const std::size_t bytes = ghost_update_bytes(p, changed);
+  const std::size_t bytes = ghost_update_bytes(p, changed, bonds_);
   send_buffers_.assign(size, {});
   receive_buffers_.resize(size);
   for (int r = 0; r < size; ++r) {
     std::vector<char>& out = send_buffers_[r];
     out.reserve(ghost_sends_[r].size() * bytes);
     for (std::uint32_t a : ghost_sends_[r]) {
-      for_each_ghost_field(p, changed, [&](auto& field) { put(out, field[a]); });
+      for_each_ghost_field(p, changed, bonds_, [&](auto& field) { put(out, field[a]); });
     }
     profile_.bytes_sent += static_cast<double>(out.size());
     receive_buffers_[r].resize(r == rank ? 0 : ghost_count_[r] * bytes);
@@ -283,7 +285,7 @@ void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
     const char* in = receive_buffers_[r].data();
     for (std::size_t k = 0; k < ghost_count_[r]; ++k) {
       const std::size_t g = ghost_first_[r] + k;
-      for_each_ghost_field(p, changed, [&](auto& field) { take(in, field[g]); });
+      for_each_ghost_field(p, changed, bonds_, [&](auto& field) { take(in, field[g]); });
     }
   }
   ++profile_.refreshes;

@@ -79,6 +79,10 @@ class DomainDecomposition {
   /// redistribute. Collective. (Values the ghost refresh does not carry: fragment labels.)
   void copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const;
 
+  /// Whether the scene has bonds (total-Lagrangian materials), whose fields the refreshes then
+  /// carry; default true (every field).
+  void refresh_bond_fields(bool bonds) { bonds_ = bonds; }
+
   std::size_t remote_ghosts() const { return remote_count_; }
   const Ranks& ranks() const { return ranks_; }
   const ExchangeProfile& profile() const { return profile_; }
@@ -102,6 +106,7 @@ class DomainDecomposition {
   std::vector<std::size_t> ghost_count_;  ///< per rank: number of its remote ghosts here
   std::size_t remote_count_ = 0;
   bool fresh_ = false;
+  bool bonds_ = true;
   ExchangeProfile profile_;
 };
 
