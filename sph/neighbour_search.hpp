@@ -41,6 +41,19 @@ class Archive;
 
 namespace ringfrag::sph {
 
+/// v.resize(n) for an array whose contents are about to be rewritten: one that has to grow
+/// beyond its capacity is freed first, not copied (a rebuild's new candidate lists would
+/// otherwise hold the old and the new arrays at once, the peak of a rank's memory), and gets
+/// 1/16 headroom so that the next few rebuilds fit.
+template <class T>
+void resize_discarding(std::vector<T>& v, std::size_t n) {
+  if (n > v.capacity()) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 16);
+  }
+  v.resize(n);
+}
+
 template <int dim>
 class NeighbourSearch {
  public:
@@ -78,15 +91,15 @@ class NeighbourSearch {
       used_[chunk] = used;
     }
     for (std::size_t a = 0; a < n; ++a) offset_[a + 1] += offset_[a];
-    candidates_.resize(offset_[n]);
+    resize_discarding(candidates_, offset_[n]);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
       std::copy_n(buffers_[chunk].begin(), used_[chunk],
                   candidates_.begin() + offset_[chunk * kChunk]);
       std::vector<std::uint32_t>().swap(buffers_[chunk]);  // (below)
     }
-    neighbours_.resize(candidates_.size());
-    distance2_.resize(candidates_.size());
+    resize_discarding(neighbours_, candidates_.size());
+    resize_discarding(distance2_, candidates_.size());
     end_.assign(offset_.begin(), offset_.end() - 1);
     built_position_.assign(p.position.begin(), p.position.begin() + n);
     built_smoothing_.resize(n);

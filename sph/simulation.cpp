@@ -339,7 +339,7 @@ void Simulation<dim>::flag_uniform_fluids() {
 
 template <int dim>
 void Simulation<dim>::select_neighbours() {
-  pair_gradient_.resize(search_.slot_count());
+  resize_discarding(pair_gradient_, search_.slot_count());  // rewritten below
   // h_ab of each pair into pair_gradient_, turned into the kernel gradient factor in place.
   double* factor = pair_gradient_.data();
   const double* r2 = search_.distance2_data();
