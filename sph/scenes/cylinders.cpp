@@ -27,17 +27,28 @@ namespace {
 /// the h the solver keeps from the first step on (h = factor (m / rho)^(1/dim), `variable
 /// smoothing length`); V is about dx^dim in either layout. Returns the indices of the added
 /// particles of the innermost radial layer.
+/// The sites of a material, handed one at a time to a visitor (ring_layout.hpp).
 template <int dim>
-std::vector<std::size_t> add_sites(Scene<dim>& scene, const std::vector<Site<dim>>& sites,
-                                   int index, Role role, std::uint64_t& id,
-                                   const ParticleFilter<dim>& keep) {
+using SiteSource = std::function<void(const SiteVisitor<dim>&)>;
+
+template <int dim>
+SiteSource<dim> sites_of(const CylinderRegion& region, const LayoutChoice& layout, double dx,
+                         std::uint64_t region_key) {
+  return [=](const SiteVisitor<dim>& visit) {
+    for_each_site<dim>(region, layout, dx, region_key, visit);
+  };
+}
+
+template <int dim>
+std::vector<std::size_t> add_sites(Scene<dim>& scene, const SiteSource<dim>& sites, int index,
+                                   Role role, std::uint64_t& id, const ParticleFilter<dim>& keep) {
   const Material& m = *scene.materials[index];
   const double rho = m.reference_density();
   const double factor = smoothing_factor_of(scene.numerics[index], scene.settings);
   std::vector<std::size_t> innermost;
-  for (const Site<dim>& site : sites) {
+  sites([&](const Site<dim>& site) {
     const std::uint64_t site_id = id++;
-    if (keep && !keep(site.position, site_id)) continue;
+    if (keep && !keep(site.position, site_id)) return;
     const Vector3 x3 = in_space(site.position);
     ringfrag::MaterialState state = m.initial_state(site_id, x3);
     if (const ProgrammedBurn* burn = m.burn()) state.lighting_time = burn->lighting_time(x3);
@@ -45,7 +56,7 @@ std::vector<std::size_t> add_sites(Scene<dim>& scene, const std::vector<Site<dim
     const double h = factor * std::pow(site.volume, 1.0 / dim);
     scene.particles.add(site.position, Vec<dim>::Zero(), rho * site.volume, rho,
                         m.initial_specific_internal_energy(), h, index, role, site_id, state);
-  }
+  });
   scene.filtered = static_cast<bool>(keep);
   return innermost;
 }
@@ -125,20 +136,18 @@ ChargeSpacing read_charge_spacing(const Parameters& p) {
 /// The charge's sites: at dx in its `fine_layers` outermost layers (r >= ri - n dx) and at
 /// factor dx inside them, both sharing the axial faces of `charge`.
 template <int dim>
-std::vector<Site<dim>> charge_sites(const CylinderRegion& charge, const LayoutChoice& layout,
-                                    double dx, const ChargeSpacing& spacing) {
+SiteSource<dim> charge_sites(const CylinderRegion& charge, const LayoutChoice& layout, double dx,
+                             const ChargeSpacing& spacing) {
   const double fine_width = std::min(spacing.fine_layers * dx, charge.outer_radius);
   if (spacing.factor == 1.0 || fine_width <= 0) {
-    return layout_sites<dim>(charge, layout, spacing.factor * dx, 1);
+    return sites_of<dim>(charge, layout, spacing.factor * dx, 1);
   }
   CylinderRegion fine = charge, core = charge;
   fine.inner_radius = core.outer_radius = charge.outer_radius - fine_width;
-  std::vector<Site<dim>> sites = layout_sites<dim>(fine, layout, dx, 1);
-  if (core.outer_radius > 0) {
-    const std::vector<Site<dim>> inside = layout_sites<dim>(core, layout, spacing.factor * dx, 2);
-    sites.insert(sites.end(), inside.begin(), inside.end());
-  }
-  return sites;
+  return [=](const SiteVisitor<dim>& visit) {
+    for_each_site<dim>(fine, layout, dx, 1, visit);
+    if (core.outer_radius > 0) for_each_site<dim>(core, layout, spacing.factor * dx, 2, visit);
+  };
 }
 
 /// The products that can no longer act on the ring (issue 14; docs/charge.md): beyond `margin`
@@ -173,9 +182,9 @@ Scene<3> build_ring(const Parameters& parameters, const ParticleFilter<3>& keep)
       d.inner_radius,
       {-d.charge_extension_left, 0.0, d.height, d.height + d.charge_extension_right}};
   std::uint64_t id = 0;
-  add_sites(s, layout_sites<3>(steel, layout, dx, 0), 0, Role::ring, id, keep);
+  add_sites<3>(s, sites_of<3>(steel, layout, dx, 0), 0, Role::ring, id, keep);
   const ChargeSpacing spacing = read_charge_spacing(p);
-  add_sites(s, charge_sites<3>(charge, layout, dx, spacing), 1, Role::explosive, id, keep);
+  add_sites<3>(s, charge_sites<3>(charge, layout, dx, spacing), 1, Role::explosive, id, keep);
   // Far-away products no longer act on the ring: remove them (domain box, case parameters).
   const Scope ring(p, "ring");
   const double radius = ring.get({"domain radius", 4.0 * d.outer_radius, 1e-3, 100, "m",
@@ -215,18 +224,18 @@ Scene<3> build_ring_pressure(const Parameters& parameters, const ParticleFilter<
   // (its cells tile the annulus), so each section's acceleration F / M is the real ring's and
   // the load needs no rescaling (before the layouts of issue 13 the cubic lattice's ring was
   // 3.3 % light at dx = 1.5 mm and the load was scaled by the mass ratio to hide it).
-  const std::vector<Site<3>> sites = layout_sites<3>(steel, read_layout(p), dx, 0);
-  const std::vector<std::size_t> surface = add_sites(s, sites, 0, Role::ring, id, keep);
+  const SiteSource<3> sites = sites_of<3>(steel, read_layout(p), dx, 0);
+  const std::vector<std::size_t> surface = add_sites<3>(s, sites, 0, Role::ring, id, keep);
   // The layer's sums over all its sites, on every rank (a rank holds only its share of them).
   const double rho = s.materials[0]->reference_density();
   double radius_sum = 0, surface_volume = 0;
   std::size_t surface_sites = 0;
-  for (const Site<3>& site : sites) {
-    if (site.radial_layer != 0) continue;
+  sites([&](const Site<3>& site) {
+    if (site.radial_layer != 0) return;
     radius_sum += std::hypot(site.position[0], site.position[1]);
     surface_volume += rho * site.volume / rho;  // m / rho of its particle, to the bit
     ++surface_sites;
-  }
+  });
   if (surface_sites == 0) {
     throw InputError("ring pressure: no particle on the bore (dx too large?)");
   }
@@ -287,10 +296,10 @@ Scene<2> build_gurney(const Parameters& parameters, const ParticleFilter<2>& kee
   add_material(s, p, "explosive");
   const LayoutChoice layout = read_layout(p);
   std::uint64_t id = 0;
-  add_sites(s, layout_sites<2>({d.inner_radius, d.outer_radius, {}}, layout, dx, 0), 0, Role::ring,
-            id, keep);
-  add_sites(s, charge_sites<2>({0.0, d.inner_radius, {}}, layout, dx, read_charge_spacing(p)), 1,
-            Role::explosive, id, keep);
+  add_sites<2>(s, sites_of<2>({d.inner_radius, d.outer_radius, {}}, layout, dx, 0), 0, Role::ring,
+               id, keep);
+  add_sites<2>(s, charge_sites<2>({0.0, d.inner_radius, {}}, layout, dx, read_charge_spacing(p)), 1,
+               Role::explosive, id, keep);
   const double radius = 5.0 * d.outer_radius;
   s.boundaries.domain_lower = Vec<2>(-radius, -radius);
   s.boundaries.domain_upper = Vec<2>(radius, radius);

@@ -57,20 +57,20 @@ Vec<dim> point(double r, double angle, double z) {
 /// whatever its phase; an odd n leaves no layer any symmetry of the cubic lattice (its mirror
 /// axes are at angles set by the hashed phase, almost surely none on x, y or a diagonal).
 template <int dim>
-void add_ring_layer(std::vector<Site<dim>>& sites, double r, double z, double annulus_volume,
+void add_ring_layer(const SiteVisitor<dim>& visit, double r, double z, double annulus_volume,
                     double dx, double phase, int radial_layer) {
   const long n = std::max(1L, 2 * std::lround(0.5 * (2.0 * kPi * r / dx - 1.0)) + 1);
   if (n == 1) r = 0;  // a layer of one particle: on the axis
   const double cell_volume = annulus_volume / static_cast<double>(n);
   for (long j = 0; j < n; ++j) {
     const double angle = 2.0 * kPi * (static_cast<double>(j) + phase) / static_cast<double>(n);
-    sites.push_back({point<dim>(r, angle, z), cell_volume, radial_layer});
+    visit({point<dim>(r, angle, z), cell_volume, radial_layer});
   }
 }
 
 template <int dim>
-std::vector<Site<dim>> cylindrical_sites(const CylinderRegion& region, double dx,
-                                         std::uint64_t seed, std::uint64_t region_key) {
+void cylindrical_sites(const CylinderRegion& region, double dx, std::uint64_t seed,
+                       std::uint64_t region_key, const SiteVisitor<dim>& visit) {
   Layers radial;
   append_layers(radial, region.inner_radius, region.outer_radius, dx);
   Layers axial;
@@ -80,31 +80,28 @@ std::vector<Site<dim>> cylindrical_sites(const CylinderRegion& region, double dx
     axial.centre = {0.0};
     axial.thickness = {1.0};  // the 2D cell "volume" is its area
   }
-  std::vector<Site<dim>> sites;
   for (std::size_t l = 0; l < axial.centre.size(); ++l) {
     for (std::size_t k = 0; k < radial.centre.size(); ++k) {
       const double r_in = radial.centre[k] - 0.5 * radial.thickness[k];
       const double r_out = radial.centre[k] + 0.5 * radial.thickness[k];
       const double volume = kPi * (r_out * r_out - r_in * r_in) * axial.thickness[l];
       const double phase = uniform_hash(seed, hash_key(kPhase, region_key, (l << 20) + k));
-      add_ring_layer(sites, radial.centre[k], axial.centre[l], volume, dx, phase,
+      add_ring_layer(visit, radial.centre[k], axial.centre[l], volume, dx, phase,
                      static_cast<int>(k));
     }
   }
-  return sites;
 }
 
-/// The lattice points (i + 1/2) dx (and (k + 1/2) dx in z) inside the region, each with an
-/// equal share of the region's exact volume.
-template <int dim>
-std::vector<Site<dim>> cubic_sites(const CylinderRegion& region, double dx) {
+/// The lattice points (i + 1/2) dx (and (k + 1/2) dx in z) inside the region, their layer,
+/// no volume yet.
+template <int dim, class F>
+void lattice_points(const CylinderRegion& region, double dx, F&& visit) {
   const int n_xy = static_cast<int>(std::ceil(region.outer_radius / dx));
   int k_lo = 0, k_hi = 1;
   if constexpr (dim == 3) {
     k_lo = static_cast<int>(std::floor(region.z_faces.front() / dx));
     k_hi = static_cast<int>(std::ceil(region.z_faces.back() / dx));
   }
-  std::vector<Site<dim>> sites;
   for (int k = k_lo; k < k_hi; ++k) {
     const double z = (k + 0.5) * dx;
     if (dim == 3 && !(z >= region.z_faces.front() && z < region.z_faces.back())) continue;
@@ -117,13 +114,23 @@ std::vector<Site<dim>> cubic_sites(const CylinderRegion& region, double dx) {
         const double r = std::hypot(x[0], x[1]);
         if (r < region.inner_radius || r >= region.outer_radius) continue;
         const int layer = static_cast<int>(std::floor((r - region.inner_radius) / dx));
-        sites.push_back({x, 0.0, layer});
+        visit(Site<dim>{x, 0.0, layer});
       }
     }
   }
-  const double share = region.volume(dim) / static_cast<double>(sites.size());
-  for (Site<dim>& site : sites) site.volume = share;
-  return sites;
+}
+
+/// The lattice points, each with an equal share of the region's exact volume: counted in a
+/// first pass, visited in a second.
+template <int dim>
+void cubic_sites(const CylinderRegion& region, double dx, const SiteVisitor<dim>& visit) {
+  std::size_t count = 0;
+  lattice_points<dim>(region, dx, [&](const Site<dim>&) { ++count; });
+  const double share = region.volume(dim) / static_cast<double>(count);
+  lattice_points<dim>(region, dx, [&](Site<dim> site) {
+    site.volume = share;
+    visit(site);
+  });
 }
 
 }  // namespace
@@ -161,8 +168,8 @@ LayoutChoice read_layout(const Parameters& p) {
 }
 
 template <int dim>
-std::vector<Site<dim>> layout_sites(const CylinderRegion& region, const LayoutChoice& choice,
-                                    double dx, std::uint64_t region_key) {
+void for_each_site(const CylinderRegion& region, const LayoutChoice& choice, double dx,
+                   std::uint64_t region_key, const SiteVisitor<dim>& visit) {
   if (dim == 3 && region.z_faces.size() < 2) {
     throw InputError("ring layout: a 3D region needs at least two axial faces");
   }
@@ -175,25 +182,28 @@ std::vector<Site<dim>> layout_sites(const CylinderRegion& region, const LayoutCh
     throw InputError(message.str());
   }
   require_particle_memory(region.volume(dim) / std::pow(dx, dim), dx);
-  std::vector<Site<dim>> sites = choice.layout == Layout::cubic
-                                     ? cubic_sites<dim>(region, dx)
-                                     : cylindrical_sites<dim>(region, dx, choice.seed, region_key);
-  if (choice.jitter > 0) {
-    const double amplitude = choice.jitter * dx;
-    for (std::size_t a = 0; a < sites.size(); ++a) {
-      for (int d = 0; d < dim; ++d) {
-        const std::uint64_t n = dim * static_cast<std::uint64_t>(a) + static_cast<std::uint64_t>(d);
-        const double u = uniform_hash(choice.seed, hash_key(kJitter, region_key, n));
-        sites[a].position[d] += amplitude * (u - 0.5);
-      }
+  // Each coordinate of site a moved by up to +-jitter dx / 2, hashed from (a, coordinate).
+  std::uint64_t a = 0;
+  const double amplitude = choice.jitter * dx;
+  const SiteVisitor<dim> jittered = [&](Site<dim> site) {
+    for (int d = 0; d < dim && amplitude > 0; ++d) {
+      const std::uint64_t n = dim * a + static_cast<std::uint64_t>(d);
+      site.position[d] +=
+          amplitude * (uniform_hash(choice.seed, hash_key(kJitter, region_key, n)) - 0.5);
     }
+    ++a;
+    visit(site);
+  };
+  if (choice.layout == Layout::cubic) {
+    cubic_sites<dim>(region, dx, jittered);
+  } else {
+    cylindrical_sites<dim>(region, dx, choice.seed, region_key, jittered);
   }
-  return sites;
 }
 
-template std::vector<Site<2>> layout_sites<2>(const CylinderRegion&, const LayoutChoice&, double,
-                                              std::uint64_t);
-template std::vector<Site<3>> layout_sites<3>(const CylinderRegion&, const LayoutChoice&, double,
-                                              std::uint64_t);
+template void for_each_site<2>(const CylinderRegion&, const LayoutChoice&, double, std::uint64_t,
+                               const SiteVisitor<2>&);
+template void for_each_site<3>(const CylinderRegion&, const LayoutChoice&, double, std::uint64_t,
+                               const SiteVisitor<3>&);
 
 }  // namespace ringfrag::sph

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "shared_materials/parameters.hpp"
@@ -62,11 +63,16 @@ struct Site {
                       ///< floor((r - ri) / dx)
 };
 
-/// The particles of `region` for spacing `dx` in the chosen layout. `region_key` tells the
-/// regions of one scene apart in the hashes (layer phases, jitter). Deterministic: the same
-/// sites in the same order on every rank and for any thread count.
 template <int dim>
-std::vector<Site<dim>> layout_sites(const CylinderRegion& region, const LayoutChoice& choice,
-                                    double dx, std::uint64_t region_key);
+using SiteVisitor = std::function<void(const Site<dim>&)>;
+
+/// Calls `visit` for each particle of `region` for spacing `dx` in the chosen layout, one at a
+/// time, so that a rank building its share never holds the whole layout (docs/sph.md,
+/// "Distributed runs"). `region_key` tells the regions of one scene apart in the hashes (layer
+/// phases, jitter). Deterministic: the same sites in the same order on every rank and for any
+/// thread count.
+template <int dim>
+void for_each_site(const CylinderRegion& region, const LayoutChoice& choice, double dx,
+                   std::uint64_t region_key, const SiteVisitor<dim>& visit);
 
 }  // namespace ringfrag::sph
