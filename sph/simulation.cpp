@@ -300,10 +300,10 @@ void Simulation<dim>::rebuild_neighbours() {
   p_.remove_ghosts();
   if (decomposition_) {  // migration, load balance, the other ranks' particles as ghosts
     cost_.resize(p_.n_real, 1.0);
-    // Halo: every candidate of a real particle is within h_a + h_b + skin <= 2 h_max + skin
-    // of it at the build, and the candidates are fixed until the next one.
-    const double halo = 2.0 * h_max + skin;
-    decomposition_->redistribute(p_, {&max_mu_, &cost_}, &cost_, halo);
+    // Halo: every candidate b of a real particle a is within r_a + r_b + skin <= h_max + r_b +
+    // skin of it at the build (r the search radius), and the candidates are fixed until the
+    // next one: b goes to the ranks within r_b + h_max + skin.
+    decomposition_->redistribute(p_, {&max_mu_, &cost_}, &cost_, h_max + skin);
   }
   make_ghosts(skin);
   // The cell edge from the largest h over all ranks: the candidates' order is then canonical.

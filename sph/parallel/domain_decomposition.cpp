@@ -127,7 +127,7 @@ void DomainDecomposition<dim>::keep_own_share(Particles<dim>& p) {
 template <int dim>
 void DomainDecomposition<dim>::redistribute(Particles<dim>& p,
                                             const std::vector<std::vector<double>*>& carried,
-                                            const std::vector<double>* cost, double halo) {
+                                            const std::vector<double>* cost, double reach) {
   const auto start = Clock::now();
   p.remove_ghosts();
   // 1. Load balance.
@@ -156,7 +156,7 @@ void DomainDecomposition<dim>::redistribute(Particles<dim>& p,
   }
   // 2. and 3.
   migrate(p, carried);
-  make_remote_ghosts(p, halo);
+  make_remote_ghosts(p, reach);
   fresh_ = true;
   ++profile_.redistributions;
   profile_.seconds += seconds_since(start);
@@ -211,12 +211,13 @@ void DomainDecomposition<dim>::migrate(Particles<dim>& p,
 }
 
 template <int dim>
-void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double halo) {
+void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double reach) {
   const int size = ranks_.size(), rank = ranks_.rank();
   ghost_sends_.assign(size, {});
   std::vector<int> overlapping;
   for (std::size_t a = 0; a < p.n_real; ++a) {
     if (!p.active[a]) continue;
+    const double halo = p.search_radius(a) + reach;
     Vec<dim> lower = p.position[a].array() - halo, upper = p.position[a].array() + halo;
     if (partition_->inside_own_region(lower.data(), upper.data())) continue;
     partition_->ranks_overlapping(lower.data(), upper.data(), overlapping);

@@ -9,15 +9,17 @@
 //   2. migration: active particles outside this rank's region go to the rank owning their
 //      position, as full particle records (every field of Particles, MaterialState included,
 //      plus the Simulation's per-particle values passed as `carried`);
-//   3. remote ghosts: every active particle whose box x +- halo meets another rank's region is
+//   3. remote ghosts: every active particle b whose box x_b +- (r_b + reach) meets another rank's
+//      region (r_b its search radius, max(h_b, bond reach)) is
 //      copied to that rank, where it is appended after the real particles, at
 //      [n_real, n_real + remote_ghosts()), before the boundary ghosts (walls), which the
 //      Simulation then makes from the real and the remote particles alike.
 // Between rebuilds refresh() (called where the Simulation refreshes its boundary ghosts:
 // after the drift, and after the material update) sends the owners' current kinematics, or
-// state, to the same remote ghosts. The halo is 2 h_max + skin: a candidate pair is closer than
-// h_a + h_b + skin at the build, when every real particle is inside its rank's region, and the
-// candidate lists (hence the ghosts needed) stay fixed until the next build.
+// state, to the same remote ghosts. The reach is r_max + skin (r_max the largest search radius
+// over the ranks): a candidate pair is closer than r_a + r_b + skin <= r_max + r_b + skin at the
+// build, when every real particle is inside its rank's region, and the candidate lists (hence
+// the ghosts needed) stay fixed until the next build.
 #pragma once
 
 #include <cstdint>
@@ -67,9 +69,9 @@ class DomainDecomposition {
   bool owns(const Vec<dim>& x) const;
 
   /// Steps 1-3 above. `p` holds no ghosts; `carried` are per-real-particle arrays that move
-  /// with their particles; cost is one of them (or null: unit weights).
+  /// with their particles; cost is one of them (or null: unit weights); `reach` [m] as above.
   void redistribute(Particles<dim>& p, const std::vector<std::vector<double>*>& carried,
-                    const std::vector<double>* cost, double halo);
+                    const std::vector<double>* cost, double reach);
   /// The remote ghosts' fields that `changed`, from their owners (after redistribute, the first
   /// call is a no-op: the records are fresh).
   void refresh(Particles<dim>& p, GhostUpdate changed);
@@ -94,7 +96,7 @@ class DomainDecomposition {
 
  private:
   void migrate(Particles<dim>& p, const std::vector<std::vector<double>*>& carried);
-  void make_remote_ghosts(Particles<dim>& p, double halo);
+  void make_remote_ghosts(Particles<dim>& p, double reach);
   void release_buffers();
 
   const Ranks& ranks_;
