@@ -210,18 +210,6 @@ std::vector<char> Ranks::gather(const std::vector<char>& local, std::vector<int>
   return all;
 }
 
-std::vector<char> Ranks::scatter(const std::vector<char>& all, const std::vector<int>& sizes,
-                                 int local_size) const {
-  Waiting waiting(wait_seconds_);
-  if (!distributed()) return all;
-  std::vector<int> offsets(sizes.size(), 0);
-  for (std::size_t r = 1; r < sizes.size(); ++r) offsets[r] = offsets[r - 1] + sizes[r - 1];
-  std::vector<char> local(static_cast<std::size_t>(local_size));
-  MPI_Scatterv(all.data(), sizes.data(), offsets.data(), MPI_BYTE, local.data(), local_size,
-               MPI_BYTE, 0, MPI_COMM_WORLD);
-  return local;
-}
-
 std::vector<std::uint64_t> Ranks::all_gather(const std::vector<std::uint64_t>& local) const {
   Waiting waiting(wait_seconds_);
   if (!distributed()) return local;

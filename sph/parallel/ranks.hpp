@@ -49,9 +49,6 @@ class Ranks {
   /// Concatenation of every rank's bytes on rank 0 in rank order, with the per-rank sizes
   /// (empty on the other ranks).
   std::vector<char> gather(const std::vector<char>& local, std::vector<int>& sizes) const;
-  /// The inverse of gather: rank 0's `all` cut by `sizes`, piece r to rank r.
-  std::vector<char> scatter(const std::vector<char>& all, const std::vector<int>& sizes,
-                            int local_size) const;
   /// Every rank's `local` (the same count on every rank), concatenated in rank order, on
   /// every rank.
   std::vector<std::uint64_t> all_gather(const std::vector<std::uint64_t>& local) const;

@@ -56,6 +56,18 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "sph"))
 from sph_check import finish, run  # noqa: E402
 
 HISTORY_TOLERANCE = 1e-9
+# The 1:1 ring at 3 mm with 12 mm charge extensions (docstring); each test adds its end time.
+RING_ARGS = ("--dx", "3e-3", "--set", "ring/charge extension left=12e-3",
+             "--set", "ring/charge extension right=12e-3")
+
+
+def check_mass_balance(directory, summary, failures):
+    """Fragment masses (fragments.csv) plus dust equal the ring mass (summary.json)."""
+    f = np.genfromtxt(directory / "fragments.csv", delimiter=",", names=True)
+    accounted = np.sum(np.atleast_1d(f["mass_kg"])) + summary["dust_mass_kg"]
+    if abs(accounted - summary["ring_mass_kg"]) > 1e-6 * summary["ring_mass_kg"]:  # 10 digits
+        failures.append(f"fragments + dust = {accounted} kg, ring mass "
+                        f"{summary['ring_mass_kg']} kg")
 
 
 def compare_histories(one, two, failures):
@@ -109,8 +121,7 @@ def check_snapshots(one, two, n, failures):
 
 def ring(exe, source, work):
     case = source / "cases" / "ring_1x1.prm"
-    args = ("--dx", "3e-3", "--end-time", "100e-6", "--set", "ring/charge extension left=12e-3",
-            "--set", "ring/charge extension right=12e-3")
+    args = (*RING_ARGS, "--end-time", "100e-6")
     one, two = work / "ring_ranks1", work / "ring_ranks2"
     s1 = run(exe, case, one, *args, ranks=1)
     s2 = run(exe, case, two, *args, "--set", "load imbalance limit=1", ranks=2)
@@ -128,10 +139,7 @@ def ring(exe, source, work):
         failures.append(f"fragment count {s1['n_fragments']} on 1 rank, {s2['n_fragments']} on 2")
     if (one / "fragments.csv").read_bytes() != (two / "fragments.csv").read_bytes():
         failures.append("fragments.csv differs between 1 and 2 ranks")
-    f = np.genfromtxt(two / "fragments.csv", delimiter=",", names=True)
-    accounted = np.sum(np.atleast_1d(f["mass_kg"])) + s2["dust_mass_kg"]
-    if abs(accounted - s2["ring_mass_kg"]) > 1e-6 * s2["ring_mass_kg"]:  # csv has 10 digits
-        failures.append(f"fragments + dust = {accounted} kg, ring mass {s2['ring_mass_kg']} kg")
+    check_mass_balance(two, s2, failures)
     compare_histories(one, two, failures)
     check_snapshots(one, two, s2["n_particles"], failures)
     return failures
@@ -139,8 +147,7 @@ def ring(exe, source, work):
 
 def bonds(exe, source, work):
     case = source / "cases" / "ring_1x1.prm"
-    args = ("--dx", "3e-3", "--end-time", "40e-6", "--set", "ring/charge extension left=12e-3",
-            "--set", "ring/charge extension right=12e-3",
+    args = (*RING_ARGS, "--end-time", "40e-6",
             "--set", "steel/sph/formulation=total Lagrangian",
             "--set", "steel/sph/artificial stress=0",
             "--set", "steel/sph/density diffusion=0")
@@ -157,10 +164,7 @@ def bonds(exe, source, work):
         for other in (threads, ranks):
             if (serial / name).read_bytes() != (other / name).read_bytes():
                 failures.append(f"{name} differs between {serial.name} and {other.name}")
-    f = np.genfromtxt(ranks / "fragments.csv", delimiter=",", names=True)
-    accounted = np.sum(np.atleast_1d(f["mass_kg"])) + s2["dust_mass_kg"]
-    if abs(accounted - s2["ring_mass_kg"]) > 1e-6 * s2["ring_mass_kg"]:  # csv has 10 digits
-        failures.append(f"fragments + dust = {accounted} kg, ring mass {s2['ring_mass_kg']} kg")
+    check_mass_balance(ranks, s2, failures)
     return failures
 
 
@@ -169,8 +173,7 @@ def slurm(exe, source, work):
     import shlex  # noqa: PLC0415
     import subprocess  # noqa: PLC0415
     case = source / "cases" / "ring_1x1.prm"
-    args = ("--dx", "3e-3", "--end-time", "100e-6", "--set", "ring/charge extension left=12e-3",
-            "--set", "ring/charge extension right=12e-3")
+    args = (*RING_ARGS, "--end-time", "100e-6")
     one, four = work / "slurm_ranks1", work / "slurm_ranks4"
     s1 = run(exe, case, one, *args, ranks=1)
     env = dict(os.environ, RINGFRAG_CASE=str(case), RINGFRAG_OUT=str(four), RINGFRAG_EXE=exe,
@@ -194,10 +197,7 @@ def slurm(exe, source, work):
     if s1["first_failure_time_s"] != s4["first_failure_time_s"]:
         failures.append(f"first failure at {s1['first_failure_time_s']} s on 1 rank, "
                         f"{s4['first_failure_time_s']} s on 4")
-    f = np.genfromtxt(four / "fragments.csv", delimiter=",", names=True)
-    accounted = np.sum(np.atleast_1d(f["mass_kg"])) + s4["dust_mass_kg"]
-    if abs(accounted - s4["ring_mass_kg"]) > 1e-6 * s4["ring_mass_kg"]:  # csv has 10 digits
-        failures.append(f"fragments + dust = {accounted} kg, ring mass {s4['ring_mass_kg']} kg")
+    check_mass_balance(four, s4, failures)
     # The annulus (REFERENCE.md section 1: diameters 38.1 / 57.2 mm, h = 9.5 mm for the 1:1
     # ring; the study's reference density 7800 kg/m^3, Section 2.7): the cells tile it exactly.
     exact = 7800 * np.pi * (0.0286**2 - 0.01905**2) * 0.0095
