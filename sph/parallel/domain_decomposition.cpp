@@ -261,52 +261,55 @@ void DomainDecomposition<dim>::release_buffers() {
 }
 
 template <int dim>
+template <class Pack, class Unpack>
+double DomainDecomposition<dim>::send_to_remote_ghosts(
+    std::size_t bytes, Pack&& pack, Unpack&& unpack, std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& received) const {
+  const int size = ranks_.size(), rank = ranks_.rank();
+  send.assign(size, {});
+  received.resize(size);
+  double sent = 0;
+  for (int r = 0; r < size; ++r) {
+    send[r].reserve(ghost_sends_[r].size() * bytes);
+    for (std::uint32_t a : ghost_sends_[r]) pack(a, send[r]);
+    sent += static_cast<double>(send[r].size());
+    received[r].resize(r == rank ? 0 : ghost_count_[r] * bytes);
+  }
+  ranks_.exchange(send, received, true);
+  for (int r = 0; r < size; ++r) {
+    if (r == rank) continue;
+    const char* in = received[r].data();
+    for (std::size_t k = 0; k < ghost_count_[r]; ++k) unpack(ghost_first_[r] + k, in);
+  }
+  return sent;
+}
+
+template <int dim>
 void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
   if (fresh_) {
     fresh_ = false;
     return;
   }
   const auto start = Clock::now();
-  const int size = ranks_.size(), rank = ranks_.rank();
-  const std::size_t bytes = ghost_update_bytes(p, changed, bonds_);
-  send_buffers_.assign(size, {});
-  receive_buffers_.resize(size);
-  for (int r = 0; r < size; ++r) {
-    std::vector<char>& out = send_buffers_[r];
-    out.reserve(ghost_sends_[r].size() * bytes);
-    for (std::uint32_t a : ghost_sends_[r]) {
-      for_each_ghost_field(p, changed, bonds_, [&](auto& field) { put(out, field[a]); });
-    }
-    profile_.bytes_sent += static_cast<double>(out.size());
-    receive_buffers_[r].resize(r == rank ? 0 : ghost_count_[r] * bytes);
-  }
-  ranks_.exchange(send_buffers_, receive_buffers_, true);
-  for (int r = 0; r < size; ++r) {
-    if (r == rank) continue;
-    const char* in = receive_buffers_[r].data();
-    for (std::size_t k = 0; k < ghost_count_[r]; ++k) {
-      const std::size_t g = ghost_first_[r] + k;
-      for_each_ghost_field(p, changed, bonds_, [&](auto& field) { take(in, field[g]); });
-    }
-  }
+  profile_.bytes_sent += send_to_remote_ghosts(
+      ghost_update_bytes(p, changed, bonds_),
+      [&](std::size_t a, std::vector<char>& out) {
+        for_each_ghost_field(p, changed, bonds_, [&](auto& field) { put(out, field[a]); });
+      },
+      [&](std::size_t g, const char*& in) {
+        for_each_ghost_field(p, changed, bonds_, [&](auto& field) { take(in, field[g]); });
+      },
+      send_buffers_, receive_buffers_);
   ++profile_.refreshes;
   profile_.seconds += seconds_since(start);
 }
 
 template <int dim>
 void DomainDecomposition<dim>::copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const {
-  const int size = ranks_.size(), rank = ranks_.rank();
-  std::vector<std::vector<char>> send(size), received(size);
-  for (int r = 0; r < size; ++r) {
-    for (std::uint32_t a : ghost_sends_[r]) put(send[r], values[a]);
-    received[r].resize(r == rank ? 0 : ghost_count_[r] * sizeof(std::uint64_t));
-  }
-  ranks_.exchange(send, received, true);
-  for (int r = 0; r < size; ++r) {
-    if (r == rank) continue;
-    const char* in = received[r].data();
-    for (std::size_t k = 0; k < ghost_count_[r]; ++k) take(in, values[ghost_first_[r] + k]);
-  }
+  std::vector<std::vector<char>> send, received;
+  send_to_remote_ghosts(
+      sizeof(std::uint64_t), [&](std::size_t a, std::vector<char>& out) { put(out, values[a]); },
+      [&](std::size_t g, const char*& in) { take(in, values[g]); }, send, received);
 }
 
 template class DomainDecomposition<1>;

@@ -98,6 +98,13 @@ class DomainDecomposition {
   void migrate(Particles<dim>& p, const std::vector<std::vector<double>*>& carried);
   void make_remote_ghosts(Particles<dim>& p, double reach);
   void release_buffers();
+  /// Sends `bytes` per remote ghost along the lists of the last redistribute: pack(a, out) for
+  /// each local particle a another rank holds a copy of, unpack(g, in) for each copy g here.
+  /// Returns the bytes this rank sent.
+  template <class Pack, class Unpack>
+  double send_to_remote_ghosts(std::size_t bytes, Pack&& pack, Unpack&& unpack,
+                               std::vector<std::vector<char>>& send,
+                               std::vector<std::vector<char>>& received) const;
 
   const Ranks& ranks_;
   double imbalance_limit_;
