@@ -125,14 +125,15 @@ struct ExactMass {
 /// leading bit) while the largest stays below 2^91 (so 2^36 of them fit in 128 bits).
 template <int dim>
 int mass_scale(const Particles<dim>& p, const Ranks& ranks) {
-  double smallest = 1e300, largest = -1e300;
+  double exponents[2] = {1e300, 1e300};  // the smallest, minus the largest: one reduction
   for (std::size_t a = 0; a < p.n_real; ++a) {
     if (p.role[a] != Role::ring || !(p.mass[a] > 0)) continue;
-    smallest = std::min(smallest, static_cast<double>(std::ilogb(p.mass[a])));
-    largest = std::max(largest, static_cast<double>(std::ilogb(p.mass[a])));
+    const double e = std::ilogb(p.mass[a]);
+    exponents[0] = std::min(exponents[0], e);
+    exponents[1] = std::min(exponents[1], -e);
   }
-  smallest = ranks.min(smallest);
-  largest = ranks.max(largest);
+  ranks.min(exponents, 2);
+  const double smallest = exponents[0], largest = -exponents[1];
   if (largest < smallest) return 0;  // no ring
   return static_cast<int>(std::min(52.0 - smallest, 90.0 - largest));
 }
