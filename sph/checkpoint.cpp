@@ -77,7 +77,6 @@ void NeighbourSearch<dim>::transfer(Archive& a) {
       throw InputError("checkpoint: inconsistent neighbour candidate lists");
     }
     neighbours_.assign(candidates_.size(), 0);
-    distance2_.assign(candidates_.size(), 0.0);
     end_.assign(offset_.begin(), offset_.end() - 1);
   }
 }

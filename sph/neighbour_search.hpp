@@ -54,6 +54,24 @@ void resize_discarding(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
+/// |x_ab|^2, with fused multiply-adds in coordinate order: the sum the neighbour selection
+/// takes of x_ab = x_a - x_b (both its paths), so a pair loop that recomputes it from the
+/// positions gets its bits.
+template <int dim>
+inline double squared_norm(const double* x_ab) {
+  double r2 = 0;
+  for (int d = 0; d < dim; ++d) r2 = std::fma(x_ab[d], x_ab[d], r2);
+  return r2;
+}
+
+/// |x_a - x_b|^2 as squared_norm sums it.
+template <int dim>
+inline double squared_distance(const double* x_a, const double* x_b) {
+  double x_ab[dim];
+  for (int d = 0; d < dim; ++d) x_ab[d] = x_a[d] - x_b[d];
+  return squared_norm<dim>(x_ab);
+}
+
 template <int dim>
 class NeighbourSearch {
  public:
@@ -99,7 +117,6 @@ class NeighbourSearch {
       std::vector<std::uint32_t>().swap(buffers_[chunk]);  // (below)
     }
     resize_discarding(neighbours_, candidates_.size());
-    resize_discarding(distance2_, candidates_.size());
     end_.assign(offset_.begin(), offset_.end() - 1);
     built_position_.assign(p.position.begin(), p.position.begin() + n);
     built_smoothing_.resize(n);
@@ -125,15 +142,17 @@ class NeighbourSearch {
   }
 
   /// Selects the neighbours from the candidates: active b with |x_a - x_b| < h_a + h_b at the
-  /// current positions, in the candidates' order, with their squared distances (distance2).
-  /// Every candidate is written and kept only if it is a neighbour: no unpredictable branch.
+  /// current positions, in the candidates' order. Every candidate is written and kept only if
+  /// it is a neighbour: no unpredictable branch.
   void select(const Particles<dim>& p) {
-    select(p, nullptr, [](std::size_t, std::size_t) {});
+    select(p, nullptr, [](std::size_t, std::size_t, const double*) {});
   }
 
   /// As select(p), and writes h_ab = (h_a + h_b) / 2 of every neighbour to pair_smoothing
-  /// (indexed like the lists, slot_count() entries), then calls done(begin(a), end(a)) for
-  /// each particle a right after its selection, while its entries are still in cache.
+  /// (indexed like the lists, slot_count() entries), then calls done(begin(a), end(a), r2) for
+  /// each particle a right after its selection, while its entries are still in cache; r2[i] is
+  /// squared_distance of entry begin(a) + i. The squared distances are not kept: the pair loops
+  /// take them from the positions they read anyway (8 bytes per slot less).
   template <class Done>
   void select(const Particles<dim>& p, double* pair_smoothing, Done&& done) {
     const std::size_t n = p.n_real;
@@ -147,15 +166,20 @@ class NeighbourSearch {
       kernel_smoothing_[i] = p.smoothing_length[i];
     }
     const double* x = p.position.data()->data();
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t a = 0; a < n; ++a) {
-      if (!p.active[a]) {
-        end_[a] = offset_[a];
-        continue;
+#pragma omp parallel
+    {
+      std::vector<double> r2;  // one particle's squared distances, this thread's
+#pragma omp for schedule(dynamic, 256)
+      for (std::size_t a = 0; a < n; ++a) {
+        if (!p.active[a]) {
+          end_[a] = offset_[a];
+          continue;
+        }
+        if (r2.size() < offset_[a + 1] - offset_[a]) r2.resize(offset_[a + 1] - offset_[a]);
+        end_[a] = pair_smoothing ? select_of<true>(a, x, r2.data(), pair_smoothing)
+                                 : select_of<false>(a, x, r2.data(), nullptr);
+        done(offset_[a], end_[a], r2.data());
       }
-      end_[a] =
-          pair_smoothing ? select_of<true>(a, x, pair_smoothing) : select_of<false>(a, x, nullptr);
-      done(offset_[a], end_[a]);
     }
   }
 
@@ -166,9 +190,6 @@ class NeighbourSearch {
   std::uint32_t candidate(std::size_t c) const { return candidates_[c]; }
   std::size_t end(std::size_t a) const { return end_[a]; }
   std::uint32_t operator[](std::size_t k) const { return neighbours_[k]; }
-  /// |x_a - x_b|^2 of entry k at the last select.
-  double distance2(std::size_t k) const { return distance2_[k]; }
-  const double* distance2_data() const { return distance2_.data(); }
   const std::uint32_t* neighbour_data() const { return neighbours_.data(); }
   /// Entries of the list, selected or not (the size of per-pair arrays indexed like it).
   std::size_t slot_count() const { return neighbours_.size(); }
@@ -195,12 +216,12 @@ class NeighbourSearch {
 
  private:
   /// The neighbours of particle a among its candidates, written from offset_[a] on, in the
-  /// candidates' order; returns the end. r^2 is summed with fused multiply-adds in coordinate
-  /// order on both paths, so the vector and the scalar path give the same bits. With AVX-512,
-  /// 8 candidates at a time: gathers, one compare, compressed stores of the kept ones.
-  /// With_smoothing: h_ab of the kept ones to pair_smoothing too.
+  /// candidates' order, their squared distances to r2 from r2[0] on; returns the end. r^2 is
+  /// summed as squared_distance sums it on both paths, so the vector and the scalar path give
+  /// the same bits. With AVX-512, 8 candidates at a time: gathers, one compare, compressed
+  /// stores of the kept ones. With_smoothing: h_ab of the kept ones to pair_smoothing too.
   template <bool with_smoothing>
-  std::size_t select_of(std::size_t a, const double* x, double* pair_smoothing) {
+  std::size_t select_of(std::size_t a, const double* x, double* r2_out, double* pair_smoothing) {
     const double* h = selection_smoothing_.data();  // the search radii: the cutoff
     const double* kh = kernel_smoothing_.data();    // the kernels' h: h_ab
     double xa[dim];
@@ -225,7 +246,7 @@ class NeighbourSearch {
       const __mmask8 keep = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(support, support), _CMP_LT_OQ) &
                             _mm512_cmp_pd_mask(support, _mm512_setzero_pd(), _CMP_GT_OQ);
       _mm256_mask_compressstoreu_epi32(&neighbours_[k], keep, b);
-      _mm512_mask_compressstoreu_pd(&distance2_[k], keep, r2);
+      _mm512_mask_compressstoreu_pd(&r2_out[k - offset_[a]], keep, r2);
       if constexpr (with_smoothing) {
         const __m512d kernel_h =
             _mm512_add_pd(_mm512_set1_pd(ka), _mm512_mask_i32gather_pd(zero, 0xFF, b, kh, 8));
@@ -237,14 +258,10 @@ class NeighbourSearch {
 #endif
     for (; c < end; ++c) {
       const std::uint32_t b = candidates_[c];
-      double r2 = 0;
-      for (int d = 0; d < dim; ++d) {
-        const double diff = xa[d] - x[dim * b + d];
-        r2 = std::fma(diff, diff, r2);
-      }
+      const double r2 = squared_distance<dim>(xa, &x[dim * b]);
       const double support = ha + h[b];  // 2 h_ab
       neighbours_[k] = b;
-      distance2_[k] = r2;
+      r2_out[k - offset_[a]] = r2;
       if constexpr (with_smoothing) pair_smoothing[k] = 0.5 * (ka + kh[b]);
       k += (r2 < support * support) & (support > 0);
     }
@@ -416,7 +433,6 @@ class NeighbourSearch {
   std::vector<std::size_t> offset_;  ///< candidates of a: [offset_[a], offset_[a+1])
   std::vector<std::size_t> end_;     ///< neighbours of a: [offset_[a], end_[a])
   std::vector<std::uint32_t> candidates_, neighbours_;
-  std::vector<double> distance2_;  ///< per entry of neighbours_
   /// The search radius (Particles::search_radius), or -inf for removed particles (select)
   std::vector<double> selection_smoothing_;
   std::vector<double> kernel_smoothing_;  ///< h (select: h_ab of the kept pairs)

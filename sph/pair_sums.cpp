@@ -13,6 +13,8 @@
 
 #include <algorithm>
 
+#include "sph/neighbour_search.hpp"  // squared_norm
+
 namespace ringfrag::sph {
 
 namespace pair_detail {
@@ -66,8 +68,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *volume = in.volume, *alpha = in.viscosity_linear,
-               *beta = in.viscosity_quadratic, *distance2 = in.distance2,
-               *gradient_factor = in.gradient_factor;
+               *beta = in.viscosity_quadratic, *gradient_factor = in.gradient_factor;
   const int* material_of = in.material;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
@@ -115,8 +116,8 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
           own_weighted[i * dim + j] += own_weight * dv[i] * grad[j];
         }
     }
-    const double mu =
-        pair_detail::approach_rate(v_dot_x, distance2[k], 0.5 * (centre.h + smoothing[b]));
+    const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
+                                                 0.5 * (centre.h + smoothing[b]));
     const double pi_ab =
         pair_detail::viscosity(mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
                                0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
@@ -155,8 +156,8 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *alpha = in.viscosity_linear,
-               *beta = in.viscosity_quadratic, *distance2 = in.distance2,
-               *gradient_factor = in.gradient_factor, *stress_over_rho2 = in.stress_over_rho2;
+               *beta = in.viscosity_quadratic, *gradient_factor = in.gradient_factor,
+               *stress_over_rho2 = in.stress_over_rho2;
   const double* corrected_stress = in.corrected_stress_over_rho2;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
@@ -174,8 +175,8 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
       grad[d] = weight * x_ab[d];  // m_b grad_a W_ab
       v_dot_x += (centre.v[d] - velocity[dim * b + d]) * x_ab[d];
     }
-    const double mu =
-        pair_detail::approach_rate(v_dot_x, distance2[k], 0.5 * (centre.h + smoothing[b]));
+    const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
+                                                 0.5 * (centre.h + smoothing[b]));
     const double pi_ab =
         pair_detail::viscosity(mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
                                0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
@@ -265,7 +266,7 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
   const double mb = centre.mass;  // every neighbour's mass
   const double *position = in.position, *velocity = in.velocity, *density = in.density,
                *smoothing = in.smoothing_length, *sound_speed = in.sound_speed, *volume = in.volume,
-               *distance2 = in.distance2, *gradient_factor = in.gradient_factor;
+               *gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
   // A fluid's stress is -p I, so its stress power needs only the trace of `weighted`: one
   // sum instead of dim^2 (the accumulators no longer spill out of the registers).
@@ -284,8 +285,8 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
     }
     work += dv_grad;
     divergence += volume[b] * dv_grad;
-    const double mu =
-        pair_detail::approach_rate(v_dot_x, distance2[k], 0.5 * (centre.h + smoothing[b]));
+    const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
+                                                 0.5 * (centre.h + smoothing[b]));
     const double pi_ab =
         pair_detail::viscosity(mu, centre.alpha, centre.beta, 0.5 * (centre.c + sound_speed[b]),
                                0.5 * (centre.rho + density[b]));
@@ -307,8 +308,7 @@ ForceSums<dim> uniform_fluid_force_sums(const PairInputs<dim>& in, std::size_t a
   const double mb = centre.mass;  // every neighbour's mass
   const double *position = in.position, *velocity = in.velocity, *density = in.density,
                *smoothing = in.smoothing_length, *sound_speed = in.sound_speed,
-               *distance2 = in.distance2, *gradient_factor = in.gradient_factor,
-               *pressure_over_rho2 = in.pressure_over_rho2;
+               *gradient_factor = in.gradient_factor, *pressure_over_rho2 = in.pressure_over_rho2;
   const std::uint32_t* neighbour = in.neighbour;
   double mass_gradient[dim] = {}, acceleration[dim] = {};
 #pragma omp simd reduction(+ : mass_gradient[:dim], acceleration[:dim])
@@ -320,8 +320,8 @@ ForceSums<dim> uniform_fluid_force_sums(const PairInputs<dim>& in, std::size_t a
       x_ab[d] = centre.x[d] - position[dim * b + d];
       v_dot_x += (centre.v[d] - velocity[dim * b + d]) * x_ab[d];
     }
-    const double mu =
-        pair_detail::approach_rate(v_dot_x, distance2[k], 0.5 * (centre.h + smoothing[b]));
+    const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
+                                                 0.5 * (centre.h + smoothing[b]));
     const double pi_ab =
         pair_detail::viscosity(mu, centre.alpha, centre.beta, 0.5 * (centre.c + sound_speed[b]),
                                0.5 * (centre.rho + density[b]));
@@ -353,8 +353,8 @@ void artificial_stress_sum(const PairInputs<dim>& in, std::size_t a, std::size_t
   for (int i = 0; i < 9; ++i) ra[i] = in.artificial_stress[9 * a + i];
   const double spacing = in.particle_spacing;
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
-               *smoothing = in.smoothing_length, *distance2 = in.distance2,
-               *gradient_factor = in.gradient_factor, *artificial_stress = in.artificial_stress;
+               *smoothing = in.smoothing_length, *gradient_factor = in.gradient_factor,
+               *artificial_stress = in.artificial_stress;
   const std::uint32_t* neighbour = in.neighbour;
   const int* material_of = in.material;
   const int material = in.material[a];
@@ -364,15 +364,15 @@ void artificial_stress_sum(const PairInputs<dim>& in, std::size_t a, std::size_t
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     const double pair_weight = material_of[b] == material ? 1.0 : across;  // no branch
+    double x_ab[dim];
+    for (int d = 0; d < dim; ++d) x_ab[d] = centre.x[d] - position[dim * b + d];
     const double inverse_h = 1.0 / (0.5 * (centre.h + smoothing[b]));
-    const double f =
-        Kernel<dim>::template shape_without_branches<kernel>(std::sqrt(distance2[k]) * inverse_h) /
-        Kernel<dim>::template shape_without_branches<kernel>(spacing * inverse_h);
+    const double f = Kernel<dim>::template shape_without_branches<kernel>(
+                         std::sqrt(squared_norm<dim>(x_ab)) * inverse_h) /
+                     Kernel<dim>::template shape_without_branches<kernel>(spacing * inverse_h);
     const double f2 = f * f;
     const double weight =
         pair_weight * mass[b] * gradient_factor[k] * f2 * f2;  // m_b f^4 grad W / x_ab
-    double x_ab[dim];
-    for (int d = 0; d < dim; ++d) x_ab[d] = centre.x[d] - position[dim * b + d];
     const double* rb = artificial_stress + 9 * static_cast<std::size_t>(b);
     for (int i = 0; i < dim; ++i) {
       double row = 0;

@@ -57,7 +57,6 @@ struct PairInputs {
   /// (nullptr: off, Eq. 1's sigma / rho^2 for every pair)
   const double* corrected_stress_over_rho2 = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
-  const double* distance2;         ///< |x_a - x_b|^2 per entry
   const double* gradient_factor;   ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
 };
 

@@ -222,7 +222,8 @@ class TracerOutput : public Output<3> {
     };
     add(a, 0.0);
     for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
-      add(search.neighbour_data()[k], std::sqrt(search.distance2_data()[k]));
+      const std::uint32_t b = search.neighbour_data()[k];
+      add(b, std::sqrt(squared_distance<3>(p.position[a].data(), p.position[b].data())));
     }
     TracerState s;
     s.radius = r;

@@ -342,9 +342,8 @@ void Simulation<dim>::select_neighbours() {
   resize_discarding(pair_gradient_, search_.slot_count());  // rewritten below
   // h_ab of each pair into pair_gradient_, turned into the kernel gradient factor in place.
   double* factor = pair_gradient_.data();
-  const double* r2 = search_.distance2_data();
-  search_.select(p_, factor, [&](std::size_t first, std::size_t end) {
-    kernel_.gradient_factors(end - first, r2 + first, factor + first);
+  search_.select(p_, factor, [&](std::size_t first, std::size_t end, const double* r2) {
+    kernel_.gradient_factors(end - first, r2, factor + first);
   });
 }
 
@@ -423,8 +422,8 @@ void Simulation<dim>::compute_summation_density() {
   if (!settings_.fluid_summation_density) return;
   const std::size_t n = p_.n_real;
   summation_density_.assign(n, 0.0);  // 0: by the continuity equation
-  const double* r2 = search_.distance2_data();
   const std::uint32_t* neighbour = search_.neighbour_data();
+  const double* x = p_.position.data()->data();
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a] || materials_[p_.material[a]]->hardening()) continue;
@@ -432,7 +431,8 @@ void Simulation<dim>::compute_summation_density() {
     double number_density = kernel_.value(0.0, h_a);
     for (std::size_t k = search_.begin(a); k < search_.end(a); ++k) {
       const double h_ab = 0.5 * (h_a + p_.smoothing_length[neighbour[k]]);
-      number_density += kernel_.value(std::sqrt(r2[k]), h_ab);
+      const double r2 = squared_distance<dim>(&x[dim * a], &x[dim * neighbour[k]]);
+      number_density += kernel_.value(std::sqrt(r2), h_ab);
     }
     summation_density_[a] = p_.mass[a] * number_density;
   }
@@ -496,7 +496,6 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
     in.corrected_stress_over_rho2 = corrected_stress_over_rho2_.data()->data();
   }
   in.neighbour = search_.neighbour_data();
-  in.distance2 = search_.distance2_data();
   in.gradient_factor = pair_gradient_.data();
   return in;
 }
@@ -865,23 +864,20 @@ std::vector<Vec<dim>> Simulation<dim>::pair_forces(Role from, Role on) const {
     // The neighbour list of a restricted to role `from` (one buffer per thread), summed by the
     // forces loop's own code.
     std::vector<std::uint32_t> neighbour;
-    std::vector<double> distance2, gradient_factor;
+    std::vector<double> gradient_factor;
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < p_.n_real; ++a) {
       if (!p_.active[a] || p_.role[a] != on) continue;
       neighbour.clear();
-      distance2.clear();
       gradient_factor.clear();
       for (std::size_t k = search_.begin(a); k < search_.end(a); ++k) {
         if (p_.role[all.neighbour[k]] != from) continue;
         neighbour.push_back(all.neighbour[k]);
-        distance2.push_back(all.distance2[k]);
         gradient_factor.push_back(all.gradient_factor[k]);
       }
       if (neighbour.empty()) continue;
       PairInputs<dim> in = all;
       in.neighbour = neighbour.data();
-      in.distance2 = distance2.data();
       in.gradient_factor = gradient_factor.data();
       force[a] = p_.mass[a] * pair_acceleration(in, a, 0, neighbour.size(), false);
     }

@@ -70,7 +70,8 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
       return Pair::bond;
     }
     const double support = p.smoothing_length[a] + p.smoothing_length[b];
-    return search.distance2(k) < support * support ? Pair::other : Pair::beyond;
+    const double r2 = squared_distance<dim>(p.position[a].data(), p.position[b].data());
+    return r2 < support * support ? Pair::other : Pair::beyond;
   };
   bond_offset_.assign(n + 1, 0);
   other_offset_.assign(n + 1, 0);
@@ -89,7 +90,6 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
   }
   bonds_.resize(bond_offset_[n]);
   other_neighbour_.resize(other_offset_[n]);
-  other_distance2_.resize(other_offset_[n]);
   other_gradient_factor_.resize(other_offset_[n]);
   correction_inverse_.assign(n, Tensor3::Identity());
   detached_.assign(n, 0);
@@ -105,7 +105,6 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
       if (kind == Pair::beyond) continue;
       if (kind == Pair::other) {
         other_neighbour_[ko] = b;
-        other_distance2_[ko] = search.distance2(k);
         other_gradient_factor_[ko++] = gradient_factor[k];
         continue;
       }
@@ -116,7 +115,6 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
       const double h0 = factor;
       kernel.gradient_factors(1, &r2, &factor);  // (dW/dr)/r at |X_ab|, h0_ab
       bond.other = b;
-      bond.entry = static_cast<std::uint32_t>(k);
       bond.gradient = -factor * reference;  // grad_{X_a} W = factor (X_a - X_b)
       bond.hourglass_weight = kernel.value(std::sqrt(r2), h0) / std::max(r2, 1e-300);
       correction += volume[b] * reference * bond.gradient.transpose();
@@ -132,7 +130,6 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
 template <int dim>
 PairInputs<dim> BondNetwork<dim>::others(PairInputs<dim> in) const {
   in.neighbour = other_neighbour_.data();
-  in.distance2 = other_distance2_.data();
   in.gradient_factor = other_gradient_factor_.data();
   return in;
 }
@@ -152,7 +149,8 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
     const double volume = p.reference_volume[b];
     place += volume * x_ab * bond.gradient.transpose();
     motion += volume * v_ab * bond.gradient.transpose();
-    longest2 = std::max(longest2, in.distance2[bond.entry]);
+    longest2 =
+        std::max(longest2, squared_distance<dim>(&in.position[dim * a], &in.position[dim * b]));
   }
   const Matrix correction_inverse = block<dim>(bonds.correction_inverse(a));
   const Matrix f = place * correction_inverse;
@@ -183,7 +181,7 @@ BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Parti
     const std::size_t b = bond.other;
     const double volume_b = p.reference_volume[b];
     const Vec<dim> x_ab = difference<dim>(in.position, a, b);
-    const double r2 = in.distance2[bond.entry];
+    const double r2 = squared_distance<dim>(&in.position[dim * a], &in.position[dim * b]);
     // m_a dv_a/dt = V0_a V0_b (P_a K_a^-T + P_b K_b^-T) g_ab
     out.stress += (volume_a * volume_b * inverse_mass) *
                   ((stress_a + block<dim>(p.bond_stress[b])) * bond.gradient);

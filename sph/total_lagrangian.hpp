@@ -61,7 +61,6 @@ bool bonded_pair(const Particles<dim>& p, std::size_t a, std::size_t b,
 template <int dim>
 struct Bond {
   std::uint32_t other;      ///< the particle at the other end (index, ghosts included)
-  std::uint32_t entry;      ///< its entry in the neighbour lists (current distance, kernel)
   Vec<dim> gradient;        ///< g_ab = grad_{X_a} W(|X_a - X_b|, h0_ab) [1/m^(dim+1)]
   double hourglass_weight;  ///< W(|X_ab|, h0_ab) / |X_ab|^2 [1/m^(dim+2)]
 };
@@ -114,7 +113,7 @@ class BondNetwork {
   std::vector<std::size_t> bond_offset_, other_offset_;  ///< per real particle, CSR
   std::vector<Bond<dim>> bonds_;
   std::vector<std::uint32_t> other_neighbour_;
-  std::vector<double> other_distance2_, other_gradient_factor_;
+  std::vector<double> other_gradient_factor_;
   std::vector<Tensor3> correction_inverse_;
   std::vector<std::uint8_t> detached_;
 };

@@ -67,7 +67,6 @@ struct Block {
     in.density = p.density.data();
     in.smoothing_length = p.smoothing_length.data();
     in.sound_speed = p.sound_speed.data();
-    in.distance2 = search.distance2_data();
     in.gradient_factor = gradient_factor.data();
     in.neighbour = search.neighbour_data();
     return in;

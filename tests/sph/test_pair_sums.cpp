@@ -25,7 +25,7 @@ struct Cloud {
   std::vector<int> material;
   std::vector<std::size_t> begin, end;
   std::vector<std::uint32_t> neighbour;
-  std::vector<double> distance2, gradient_factor;
+  std::vector<double> gradient_factor;
 
   std::size_t size() const { return mass.size(); }
 
@@ -61,7 +61,6 @@ struct Cloud {
         const double support = smoothing[a] + smoothing[b];
         if (b == a || r2 >= support * support) continue;
         neighbour.push_back(static_cast<std::uint32_t>(b));
-        distance2.push_back(r2);
         gradient_factor.push_back(
             kernel.gradient_factor(std::sqrt(r2), 0.5 * (smoothing[a] + smoothing[b])));
       }
@@ -88,7 +87,6 @@ struct Cloud {
     in.kernel = KernelType::cubic_spline;
     in.particle_spacing = spacing;
     in.neighbour = neighbour.data();
-    in.distance2 = distance2.data();
     in.gradient_factor = gradient_factor.data();
     return in;
   }
