@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ringfrag::fem {
 namespace {
@@ -58,28 +59,64 @@ HexGeometry hex_geometry(const NodeVectors& x) {
   return g;
 }
 
+namespace {
+
+/// Flanagan & Belytschko's (1981, Eq. 79) closed form of dV/dx_v for a trilinear hexahedron,
+/// their node permutation table in deal.II's numbering: row v lists the nodes that play their
+/// nodes 1 ... 8 for node v (their node I is ours {0, 1, 3, 2, 4, 5, 7, 6}[I - 1]).
+constexpr int kVolumeStencil[kNodes][kNodes] = {{0, 1, 3, 2, 4, 5, 7, 6}, {1, 3, 2, 0, 5, 7, 6, 4},
+                                                {2, 0, 1, 3, 6, 4, 5, 7}, {3, 2, 0, 1, 7, 6, 4, 5},
+                                                {4, 6, 7, 5, 0, 2, 3, 1}, {5, 4, 6, 7, 1, 0, 2, 3},
+                                                {6, 7, 5, 4, 2, 3, 1, 0}, {7, 5, 4, 6, 3, 1, 0, 2}};
+
+/// 12 dV/dx_av of node v for the component a whose cyclic successors hold the coordinates y
+/// and z: Eq. 79 of Flanagan & Belytschko (1981) with p = kVolumeStencil[v] (p[k]: their k + 1).
+/// A template, so that the node indices are constants and the 24 evaluations share terms.
+template <int v>
+double twelve_volume_derivative(const double* y, const double* z) {
+  constexpr const int* p = kVolumeStencil[v];
+  return y[p[1]] * ((z[p[5]] - z[p[2]]) - (z[p[3]] - z[p[4]])) + y[p[2]] * (z[p[1]] - z[p[3]]) +
+         y[p[3]] * ((z[p[2]] - z[p[7]]) - (z[p[4]] - z[p[1]])) +
+         y[p[4]] * ((z[p[7]] - z[p[5]]) - (z[p[1]] - z[p[3]])) + y[p[5]] * (z[p[4]] - z[p[1]]) +
+         y[p[7]] * (z[p[3]] - z[p[4]]);
+}
+
+/// dV/dx_v of every node, from the coordinates c[d][v] (any origin).
+template <int... v>
+void volume_derivatives(const double (&c)[3][kNodes], std::array<Vector3, kNodes>& derivative,
+                        std::integer_sequence<int, v...>) {
+  ((derivative[v] =
+        Vector3(twelve_volume_derivative<v>(c[1], c[2]), twelve_volume_derivative<v>(c[2], c[0]),
+                twelve_volume_derivative<v>(c[0], c[1])) /
+        12.0),
+   ...);
+}
+
+}  // namespace
+
 HexGeometry uniform_strain_geometry(const NodeVectors& x) {
-  const ReferenceHex& ref = reference();
+  // Coordinates relative to node 0 (dV/dx is translation-invariant; the differences keep the
+  // round-off at that of the element's size, not of its distance from the origin).
+  double c[3][kNodes];
+  for (int v = 0; v < kNodes; ++v) {
+    for (int d = 0; d < 3; ++d) c[d][v] = x[v][d] - x[0][d];
+  }
   HexGeometry g;
   g.points = 1;
-  std::array<Vector3, kNodes> integral;  // int grad N_v dV = sum_q w_q cof(J_q) dN_v / dxi
-  for (Vector3& i : integral) i.setZero();
-  for (int q = 0; q < kPoints; ++q) {
-    Tensor3 jacobian = Tensor3::Zero();
-    for (int v = 0; v < kNodes; ++v) jacobian += x[v] * ref.derivative[q][v].transpose();
-    Tensor3 cofactor;  // det(J) J^-T: columns j1 x j2, j2 x j0, j0 x j1
-    for (int k = 0; k < 3; ++k)
-      cofactor.col(k) = jacobian.col((k + 1) % 3).cross(jacobian.col((k + 2) % 3));
-    g.volume += ref.weight * jacobian.determinant();
-    for (int v = 0; v < kNodes; ++v) integral[v] += ref.weight * (cofactor * ref.derivative[q][v]);
+  std::array<Vector3, kNodes>& derivative = g.shape_gradient[0];  // dV/dx_v, then / V
+  volume_derivatives(c, derivative, std::make_integer_sequence<int, kNodes>());
+  double volume = 0;  // V = sum_v x_v . dV/dx_v / 3 (V is linear in each coordinate's values)
+  for (int v = 0; v < kNodes; ++v) {
+    for (int d = 0; d < 3; ++d) volume += c[d][v] * derivative[v][d];
   }
+  g.volume = volume / 3.0;
   Tensor3 centre = Tensor3::Zero();  // J at the centre: dN_v / dxi = +-1/4 per direction
   for (int v = 0; v < kNodes; ++v) {
     const Vector3 slope(v & 1 ? 0.25 : -0.25, v & 2 ? 0.25 : -0.25, v & 4 ? 0.25 : -0.25);
     centre += x[v] * slope.transpose();
   }
   g.inverted = !(g.volume > 0) || !(centre.determinant() > 0);
-  for (int v = 0; v < kNodes; ++v) g.shape_gradient[0][v] = integral[v] / g.volume;
+  for (int v = 0; v < kNodes; ++v) derivative[v] /= g.volume;
   g.volume_weight[0] = g.volume;
   return g;
 }
@@ -166,9 +203,12 @@ Vector3 face_area_vector(const NodeVectors& x, int face) {
 }
 
 double characteristic_length(const NodeVectors& x, double volume) {
-  double largest_area = 0;
-  for (int face = 0; face < 6; ++face)
-    largest_area = std::max(largest_area, face_area_vector(x, face).norm());
+  double largest_area = 0;  // |face_area_vector|: its orientation does not change the norm
+  for (int face = 0; face < 6; ++face) {
+    const std::array<int, 4> n = face_nodes(face);
+    const double area = (0.5 * (x[n[3]] - x[n[0]]).cross(x[n[2]] - x[n[1]])).norm();
+    largest_area = std::max(largest_area, area);
+  }
   return volume / largest_area;
 }
 

@@ -39,9 +39,11 @@ double shape_value(int point, int node);
 HexGeometry hex_geometry(const NodeVectors& x);
 
 /// The uniform-strain hexahedron (Flanagan & Belytschko 1981): one point whose gradients are
-/// the element's volume averages B_v = (1/V) int grad N_v dV, the volume V; `points` = 1. The
-/// integral is exact by the 2 x 2 x 2 rule on the cofactors of J (no inverse, so valid where a
-/// corner of a sheared element has det J <= 0). Inverted when V or det J at the centre is <= 0.
+/// the element's volume averages B_v = (1/V) int grad N_v dV = (1/V) dV/dx_v, the volume V;
+/// `points` = 1. dV/dx_v in closed form (Flanagan & Belytschko 1981, Eq. 79; the same as the
+/// 2 x 2 x 2 rule on the cofactors of J up to round-off, and like it without an inverse, so
+/// valid where a corner of a sheared element has det J <= 0), V = sum_v x_v . dV/dx_v / 3.
+/// Inverted when V or det J at the centre is <= 0.
 HexGeometry uniform_strain_geometry(const NodeVectors& x);
 
 /// Viscous hourglass control of the uniform-strain element (Flanagan & Belytschko 1981, the

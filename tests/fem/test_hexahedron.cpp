@@ -3,7 +3,9 @@
 // traction of a uniform stress, the work conjugacy of the mean-dilatation forces, and volumes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "fem/hexahedron.hpp"
 #include "fem/mesh.hpp"
@@ -182,6 +184,59 @@ TEST(UniformStrainHexahedron, MeanGradientIsTheVolumeDerivativeOverTheVolume) {
           (hex_geometry(ahead).volume - hex_geometry(behind).volume) / (2 * eps);
       EXPECT_NEAR(g.shape_gradient[0][v][d], derivative / g.volume, 1e-7);
     }
+  }
+}
+
+/// int grad N_v dV by the 2 x 2 x 2 Gauss rule on the cofactors of J (exact for a trilinear
+/// element): the reference for the closed form.
+std::array<Vector3, kNodes> cofactor_rule_integral(const NodeVectors& x) {
+  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+  std::array<Vector3, kNodes> integral;
+  for (Vector3& i : integral) i.setZero();
+  for (int q = 0; q < kPoints; ++q) {
+    const double xi[3] = {g[q & 1], g[(q >> 1) & 1], g[(q >> 2) & 1]};
+    std::array<Vector3, kNodes> slope;  // dN_v / dxi
+    Tensor3 jacobian = Tensor3::Zero();
+    for (int v = 0; v < kNodes; ++v) {
+      Vector3 factor, sign;
+      for (int d = 0; d < 3; ++d) {
+        factor[d] = (v >> d) & 1 ? xi[d] : 1.0 - xi[d];
+        sign[d] = (v >> d) & 1 ? 1.0 : -1.0;
+      }
+      slope[v] = Vector3(sign[0] * factor[1] * factor[2], factor[0] * sign[1] * factor[2],
+                         factor[0] * factor[1] * sign[2]);
+      jacobian += x[v] * slope[v].transpose();
+    }
+    Tensor3 cofactor;
+    for (int k = 0; k < 3; ++k)
+      cofactor.col(k) = jacobian.col((k + 1) % 3).cross(jacobian.col((k + 2) % 3));
+    for (int v = 0; v < kNodes; ++v) integral[v] += (cofactor * slope[v]) / kPoints;
+  }
+  return integral;
+}
+
+TEST(UniformStrainHexahedron, ClosedFormGradientIsTheCofactorRulesUpToRoundOff) {
+  // Flanagan & Belytschko's Eq. 79 against the 2 x 2 x 2 rule, on distorted elements of the
+  // ring's size (0.75 mm) at the ring's radius (20 mm) and on the unit-size one.
+  std::vector<NodeVectors> elements = {distorted()};
+  for (int k = 0; k < 4; ++k) {
+    NodeVectors x = distorted();
+    for (int v = 0; v < kNodes; ++v) {
+      const Vector3 wobble(std::sin(3.0 * v + k), std::cos(5.0 * v - k), std::sin(7.0 * v * k));
+      x[v] = Vector3(20e-3, -3e-3 * k, 1e-3) + 0.75e-3 * (x[v] + 0.1 * wobble);
+    }
+    elements.push_back(x);
+  }
+  for (const NodeVectors& x : elements) {
+    const HexGeometry g = uniform_strain_geometry(x);
+    ASSERT_FALSE(g.inverted);
+    const double volume = hex_geometry(x).volume;
+    EXPECT_NEAR(g.volume, volume, 1e-13 * volume);
+    const std::array<Vector3, kNodes> integral = cofactor_rule_integral(x);
+    double scale = 0;
+    for (const Vector3& i : integral) scale = std::max(scale, i.norm());
+    for (int v = 0; v < kNodes; ++v)
+      EXPECT_LT((g.volume * g.shape_gradient[0][v] - integral[v]).norm(), 1e-13 * scale);
   }
 }
 
