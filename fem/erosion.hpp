@@ -12,10 +12,13 @@
 
 namespace ringfrag::fem {
 
-/// Number of the element's points that have failed.
-int failed_point_count(const std::array<MaterialState, kPoints>& points);
+/// Number of the element's points that have failed, among its first `used` (the points its rule
+/// has: kPoints, or 1 for the one-point element).
+int failed_point_count(const std::array<MaterialState, kPoints>& points, int used = kPoints);
 
-/// True when at least `failed_points` (1 ... kPoints) of the element's points have failed.
-bool erodes_by_failure(const std::array<MaterialState, kPoints>& points, int failed_points);
+/// True when at least `failed_points` (1 ... used) of the element's first `used` points have
+/// failed.
+bool erodes_by_failure(const std::array<MaterialState, kPoints>& points, int failed_points,
+                       int used = kPoints);
 
 }  // namespace ringfrag::fem

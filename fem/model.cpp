@@ -87,6 +87,7 @@ void ExplicitModel::setup(const MeshData& mesh, Vector3 initial_velocity) {
   create_mesh(mesh);
   create_vectors();
   std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+  elements_.reserve(triangulation_.n_locally_owned_active_cells());
   for (const auto& cell : dof_handler_.active_cell_iterators()) {
     if (!cell->is_locally_owned()) continue;
     cell->get_dof_indices(dofs);
@@ -186,7 +187,10 @@ ExplicitModel::Element ExplicitModel::create_element(
     for (int v = 0; v < kNodes; ++v)
       e.node_mass[v] += shape_value(q, v) * rho0 * g.volume_weight[q];
     e.point_mass[q] = points_ == 1 ? (q == 0 ? e.mass : 0.0) : rho0 * g.volume_weight[q];
-    e.state[q] = material_.initial_state(8ull * cell->index() + q, point_location(x, q));
+    // The points an element does not use (a one-point element's 1 ... 7) keep the default
+    // state: nothing reads them.
+    if (q < points_)
+      e.state[q] = material_.initial_state(8ull * cell->index() + q, point_location(x, q));
     e.energy[q] = material_.initial_specific_internal_energy();
     e.stress[q].setZero();
   }
@@ -438,7 +442,7 @@ void ExplicitModel::advance_points(Element& e, const HexGeometry& mid,
     e.stress[q] = updated;
   }
   e.sound_speed = sound_speed;
-  if (erodes_by_failure(e.state, std::min(settings_.erosion_failed_points, points_)))
+  if (erodes_by_failure(e.state, std::min(settings_.erosion_failed_points, points_), points_))
     erode(e, false);
 }
 

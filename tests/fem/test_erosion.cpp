@@ -22,6 +22,17 @@ TEST(Erosion, AnElementErodesWhenTheChosenNumberOfItsPointsHaveFailed) {
   }
 }
 
+TEST(Erosion, OnlyThePointsTheElementUsesCount) {
+  // A one-point element uses point 0 only: the states behind it never fail the element.
+  std::array<MaterialState, kPoints> points;
+  for (int q = 1; q < kPoints; ++q) points[q].failed = true;
+  EXPECT_EQ(failed_point_count(points, 1), 0);
+  EXPECT_FALSE(erodes_by_failure(points, 1, 1));
+  points[0].failed = true;
+  EXPECT_EQ(failed_point_count(points, 1), 1);
+  EXPECT_TRUE(erodes_by_failure(points, 1, 1));
+}
+
 TEST(Erosion, TensileBarErodesAtTheStrainOfItsNthFailedPoint) {
   // Johnson-Cook 1985 fracture strain in uniaxial tension (eta = 1/3), quasi-static (rate* < 1
   // counts as 1), room temperature: eps_f = D1 + D2 exp(D3 / 3)
