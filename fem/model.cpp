@@ -229,13 +229,12 @@ NodeVectors ExplicitModel::gather(const Vector& field, const Element& e) const {
   return out;
 }
 
-NodeVectors ExplicitModel::positions(const Element& e, double velocity_shift) const {
+NodeVectors ExplicitModel::positions(const Element& e) const {
   NodeVectors x;
   for (int v = 0; v < kNodes; ++v) {
     for (int d = 0; d < 3; ++d) {
       const unsigned i = e.dofs[3 * v + d];
-      x[v][d] = reference_.local_element(i) + displacement_.local_element(i) +
-                velocity_shift * velocity_.local_element(i);
+      x[v][d] = reference_.local_element(i) + displacement_.local_element(i);
     }
   }
   return x;
@@ -367,13 +366,15 @@ HexGeometry ExplicitModel::geometry(const NodeVectors& x) const {
 }
 
 double ExplicitModel::update_element(Element& e, double dt) {
-  const NodeVectors x = positions(e, 0.0);
+  const NodeVectors x = positions(e);
   const HexGeometry now = geometry(x);
   const double l = characteristic_length(x, now.volume);
   const NodeVectors v = gather(velocity_, e);
   double dilatation = 0;
   if (dt > 0) {
-    const HexGeometry mid = geometry(positions(e, -0.5 * dt));
+    NodeVectors x_mid;  // x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2}
+    for (int a = 0; a < kNodes; ++a) x_mid[a] = x[a] + (-0.5 * dt) * v[a];
+    const HexGeometry mid = geometry(x_mid);
     if (mid.inverted || now.inverted) {
       erode(e, true);
       return std::numeric_limits<double>::infinity();
@@ -585,7 +586,7 @@ RingMeasures ExplicitModel::measure() const {
       eroded_mass += e.mass;
       continue;
     }
-    const NodeVectors x = positions(e, 0.0), v = gather(whole_step_velocity_, e);
+    const NodeVectors x = positions(e), v = gather(whole_step_velocity_, e);
     const Vector3 c = centroid(x), vc = centroid(v);
     mass += e.mass;
     radius_sum += e.mass * radius_of(c);
@@ -695,7 +696,7 @@ std::vector<ElementPiece> ExplicitModel::element_pieces() const {
     p.neighbours = e.neighbours;
     p.mass = e.mass;
     p.eroded = e.eroded;
-    p.centre = centroid(positions(e, 0.0));
+    p.centre = centroid(positions(e));
     p.velocity = centroid(gather(whole_step_velocity_, e));
     out.push_back(p);
   }
@@ -706,7 +707,7 @@ std::vector<PointSample> ExplicitModel::point_samples() const {
   std::vector<PointSample> out;
   for (const Element& e : elements_) {
     if (e.eroded) continue;
-    const NodeVectors x = positions(e, 0.0);
+    const NodeVectors x = positions(e);
     for (int q = 0; q < points_; ++q) out.push_back(sample(e, x, q));
   }
   return out;
@@ -743,7 +744,7 @@ std::array<TracerState, kTracers> ExplicitModel::point_states(
   for (const Element& e : elements_) {
     for (int t = 0; t < kTracers; ++t) {
       if (e.cell_index != ids[t].cell || e.eroded) continue;
-      const PointSample p = sample(e, positions(e, 0.0), ids[t].point);
+      const PointSample p = sample(e, positions(e), ids[t].point);
       const TracerState s{radius_of(p.position), p.position[2],    p.hoop_stress, p.radial_stress,
                           p.axial_stress,        p.plastic_strain, p.temperature, p.damage};
       const auto f = s.fields();
@@ -766,7 +767,7 @@ std::string ExplicitModel::write_mesh(const std::string& dir, unsigned int index
   for (const Element& e : elements_) {
     const unsigned c = e.active_cell_index;
     shown[c] = !e.eroded;
-    const NodeVectors x = positions(e, 0.0);
+    const NodeVectors x = positions(e);
     for (int q = 0; q < points_; ++q) {
       damage[c] += e.state[q].damage / points_;
       plastic[c] += e.state[q].plastic_strain / points_;

@@ -190,8 +190,8 @@ class ExplicitModel {
   BoreLoad bore_load(const Element& e, const NodeVectors& x, int face) const;
   using Vector = dealii::LinearAlgebra::distributed::Vector<double>;
   NodeVectors gather(const Vector& field, const Element& e) const;
-  /// Node positions X + u + velocity_shift v.
-  NodeVectors positions(const Element& e, double velocity_shift) const;
+  /// Node positions X + u.
+  NodeVectors positions(const Element& e) const;
   /// Plane strain and the rigid wall act on the half-step axial velocity v of dof i (before:
   /// its previous value) before the drift over dt.
   void constrain_axial(unsigned i, double before, double& v, double dt);
