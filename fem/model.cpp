@@ -357,8 +357,11 @@ void ExplicitModel::compute_forces(bool advance_material, double dt) {
   ScopedTimer timer(profile_.communication);
   internal_force_.compress(VectorOperation::add);
   external_force_.compress(VectorOperation::add);
-  if (Utilities::MPI::max(exposure_changed_ ? 1 : 0, comm_) > 0) share_exposure();
-  stable_time_step_ = settings_.safety_factor * Utilities::MPI::min(min_dt, comm_);
+  // One reduction for both: any rank's new exposure, and the smallest step (max of -dt).
+  double largest[2] = {exposure_changed_ ? 1.0 : 0.0, -min_dt};
+  Utilities::MPI::max(largest, comm_, largest);
+  if (largest[0] > 0) share_exposure();
+  stable_time_step_ = settings_.safety_factor * -largest[1];
 }
 
 HexGeometry ExplicitModel::geometry(const NodeVectors& x) const {
@@ -621,18 +624,21 @@ RingMeasures ExplicitModel::measure() const {
   m.ring.total_energy = m.ring.kinetic_energy + m.ring.internal_energy;
   m.external_work = sums[8];
   m.damping_work = sums[9];
-  m.ring.max_damage = Utilities::MPI::max(m.ring.max_damage, comm_);
-  r_min = Utilities::MPI::min(r_min, comm_);
-  r_max = Utilities::MPI::max(r_max, comm_);
-  m.length = Utilities::MPI::max(z_max, comm_) - Utilities::MPI::min(z_min, comm_);
-  m.max_radius = Utilities::MPI::max(node_r_max, comm_);
+  // The extremes in one reduction: the minima as maxima of their negatives.
+  double largest[] = {m.ring.max_damage, r_max, -r_min, z_max, -z_min, node_r_max};
+  Utilities::MPI::max(largest, comm_, largest);
+  m.ring.max_damage = largest[0];
+  r_max = largest[1];
+  r_min = -largest[2];
+  m.length = largest[3] + largest[4];
+  m.max_radius = largest[5];
   // Pass 2: hoop stress of the mid-wall third (the elements whose centroid lies in it, by the
   // rule both solvers share), and the mean applied bore pressure.
   const MidWallBand band(m.ring.mean_radius, r_min, r_max);
   double hoop[] = {0, 0, 0, 0};  // hoop sum, points, p A sum, A sum
   for (const Element& e : elements_) {
     if (e.eroded) continue;
-    const NodeVectors x = positions(e, 0.0);
+    const NodeVectors x = positions(e);
     const Vector3 c = centroid(x);
     if (band.contains(radius_of(c))) {
       for (int q = 0; q < points_; ++q) hoop[0] += hoop_component(e.stress[q], c);
