@@ -816,6 +816,11 @@ std::string ExplicitModel::write_mesh(const std::string& dir, unsigned int index
   out.add_data_vector(rank, "rank");
   const MappingQEulerian<3, Vector> mapping(1, dof_handler_, displacement_);
   out.build_patches(mapping);
+  // zlib's fastest level: deal.II's default (best) took a tenth of a 2-rank 0.75 mm ring run
+  // to 8 us (3 snapshots); the files are 1.1-1.3x larger, their data the same.
+  DataOutBase::VtkFlags flags;
+  flags.compression_level = DataOutBase::VtkFlags::best_speed;
+  out.set_flags(flags);
   return out.write_vtu_with_pvtu_record(dir + "/", "mesh", index, comm_, 4);
 }
 

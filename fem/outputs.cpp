@@ -192,19 +192,43 @@ class PointsOutput : public Output {
   MPI_Comm comm_;
 };
 
+/// Every rank's `values` on rank 0, by rank (empty elsewhere). MPI_Gatherv of the raw doubles:
+/// Utilities::MPI::gather serialises and compresses them (a second at 0.75 mm on 2 ranks).
+std::vector<std::vector<double>> gather_on_root(MPI_Comm comm, const std::vector<double>& values) {
+  const unsigned ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+  const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  int count = static_cast<int>(values.size());
+  std::vector<int> counts(root ? ranks : 0), offsets(root ? ranks : 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  int total = 0;
+  for (unsigned r = 0; r < counts.size(); ++r) {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(total);
+  MPI_Gatherv(values.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, comm);
+  std::vector<std::vector<double>> parts;
+  for (unsigned r = 0; r < counts.size(); ++r)
+    parts.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  return parts;
+}
+
 /// Every rank's element pieces on rank 0 (empty elsewhere), flattened to 15 doubles each (cell
 /// numbers are far below 2^53: exact).
 std::vector<ElementPiece> gather_pieces(const ExplicitModel& model, MPI_Comm comm) {
   constexpr int kWidth = 15;
+  const std::vector<ElementPiece> pieces = model.element_pieces();
   std::vector<double> flat;
-  for (const ElementPiece& p : model.element_pieces()) {
+  flat.reserve(kWidth * pieces.size());
+  for (const ElementPiece& p : pieces) {
     flat.push_back(static_cast<double>(p.cell));
     for (std::int64_t n : p.neighbours) flat.push_back(static_cast<double>(n));
     flat.insert(flat.end(), {p.mass, p.centre[0], p.centre[1], p.centre[2], p.velocity[0],
                              p.velocity[1], p.velocity[2], p.eroded ? 1.0 : 0.0});
   }
   std::vector<ElementPiece> all;
-  for (const std::vector<double>& part : dealii::Utilities::MPI::gather(comm, flat, 0)) {
+  for (const std::vector<double>& part : gather_on_root(comm, flat)) {
     for (std::size_t i = 0; i + kWidth <= part.size(); i += kWidth) {
       const double* v = &part[i];
       ElementPiece p;
