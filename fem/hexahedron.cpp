@@ -38,6 +38,20 @@ const ReferenceHex& reference() {
   return r;
 }
 
+/// sum_v a_v b_v^T, element by element (Eigen's sum of outer products built a temporary matrix
+/// per term: about twice as long).
+Tensor3 sum_of_outer_products(const std::array<Vector3, kNodes>& a, const Vector3* b) {
+  Tensor3 sum;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int v = 0; v < kNodes; ++v) s += a[v][i] * b[v][j];
+      sum(i, j) = s;
+    }
+  }
+  return sum;
+}
+
 }  // namespace
 
 double shape_value(int point, int node) { return reference().value[point][node]; }
@@ -46,8 +60,7 @@ HexGeometry hex_geometry(const NodeVectors& x) {
   const ReferenceHex& ref = reference();
   HexGeometry g;
   for (int q = 0; q < kPoints; ++q) {
-    Tensor3 jacobian = Tensor3::Zero();  // J_ij = d x_i / d xi_j
-    for (int v = 0; v < kNodes; ++v) jacobian += x[v] * ref.derivative[q][v].transpose();
+    const Tensor3 jacobian = sum_of_outer_products(x, ref.derivative[q]);  // d x_i / d xi_j
     const double det = jacobian.determinant();
     if (!(det > 0)) g.inverted = true;
     const Tensor3 inverse_transpose = jacobian.inverse().transpose();
@@ -81,14 +94,27 @@ double twelve_volume_derivative(const double* y, const double* z) {
          y[p[7]] * (z[p[3]] - z[p[4]]);
 }
 
-/// dV/dx_v of every node, from the coordinates c[d][v] (any origin).
+/// J at the element's centre (dN_v / dxi = +-1/4 per direction), from the coordinates c[d][v].
+Tensor3 centre_jacobian(const double (&c)[3][kNodes]) {
+  Tensor3 j;
+  for (int i = 0; i < 3; ++i) {
+    double column[3] = {0, 0, 0};
+    for (int v = 0; v < kNodes; ++v) {
+      for (int d = 0; d < 3; ++d) column[d] += ((v >> d) & 1 ? 0.25 : -0.25) * c[i][v];
+    }
+    for (int d = 0; d < 3; ++d) j(i, d) = column[d];
+  }
+  return j;
+}
+
+/// 12 dV/dx_v of every node, from the coordinates c[d][v] (any origin).
 template <int... v>
-void volume_derivatives(const double (&c)[3][kNodes], std::array<Vector3, kNodes>& derivative,
-                        std::integer_sequence<int, v...>) {
+void twelve_volume_derivatives(const double (&c)[3][kNodes],
+                               std::array<Vector3, kNodes>& derivative,
+                               std::integer_sequence<int, v...>) {
   ((derivative[v] =
         Vector3(twelve_volume_derivative<v>(c[1], c[2]), twelve_volume_derivative<v>(c[2], c[0]),
-                twelve_volume_derivative<v>(c[0], c[1])) /
-        12.0),
+                twelve_volume_derivative<v>(c[0], c[1]))),
    ...);
 }
 
@@ -103,38 +129,49 @@ HexGeometry uniform_strain_geometry(const NodeVectors& x) {
   }
   HexGeometry g;
   g.points = 1;
-  std::array<Vector3, kNodes>& derivative = g.shape_gradient[0];  // dV/dx_v, then / V
-  volume_derivatives(c, derivative, std::make_integer_sequence<int, kNodes>());
+  std::array<Vector3, kNodes>& derivative = g.shape_gradient[0];  // 12 dV/dx_v, then / V
+  twelve_volume_derivatives(c, derivative, std::make_integer_sequence<int, kNodes>());
   double volume = 0;  // V = sum_v x_v . dV/dx_v / 3 (V is linear in each coordinate's values)
   for (int v = 0; v < kNodes; ++v) {
     for (int d = 0; d < 3; ++d) volume += c[d][v] * derivative[v][d];
   }
-  g.volume = volume / 3.0;
-  Tensor3 centre = Tensor3::Zero();  // J at the centre: dN_v / dxi = +-1/4 per direction
-  for (int v = 0; v < kNodes; ++v) {
-    const Vector3 slope(v & 1 ? 0.25 : -0.25, v & 2 ? 0.25 : -0.25, v & 4 ? 0.25 : -0.25);
-    centre += x[v] * slope.transpose();
-  }
-  g.inverted = !(g.volume > 0) || !(centre.determinant() > 0);
-  for (int v = 0; v < kNodes; ++v) derivative[v] /= g.volume;
+  g.volume = volume / 36.0;
+  g.inverted = !(g.volume > 0) || !(centre_jacobian(c).determinant() > 0);
+  const double scale = 1.0 / (12.0 * g.volume);  // one division, not one per component
+  for (int v = 0; v < kNodes; ++v) derivative[v] *= scale;
   g.volume_weight[0] = g.volume;
   return g;
 }
+
+namespace {
+
+/// The hourglass base vectors Gamma_a (a = 1 ... 4): the sign products s1 s2, s0 s2, s0 s1 and
+/// s0 s1 s2 of node v's corner signs s_d = +-1, which no linear field has.
+struct HourglassBase {
+  double gamma[4][kNodes];
+  constexpr HourglassBase() : gamma() {
+    for (int w = 0; w < kNodes; ++w) {
+      const double s0 = w & 1 ? 1 : -1, s1 = w & 2 ? 1 : -1, s2 = w & 4 ? 1 : -1;
+      gamma[0][w] = s1 * s2;
+      gamma[1][w] = s0 * s2;
+      gamma[2][w] = s0 * s1;
+      gamma[3][w] = s0 * s1 * s2;
+    }
+  }
+};
+constexpr HourglassBase kHourglassBase;
+
+}  // namespace
 
 HourglassForces hourglass_forces(const HexGeometry& g, const NodeVectors& x, const NodeVectors& v,
                                  double stiffness) {
   HourglassForces out;
   for (Vector3& f : out.force) f.setZero();
   for (int mode = 0; mode < 4; ++mode) {
-    // Gamma: the sign products that no linear field has (corner signs s_d = +-1 of node v).
-    std::array<double, kNodes> base, gamma;
+    const double* base = kHourglassBase.gamma[mode];
     Vector3 moment = Vector3::Zero();  // sum_w Gamma_w x_w
-    for (int w = 0; w < kNodes; ++w) {
-      const double s0 = w & 1 ? 1 : -1, s1 = w & 2 ? 1 : -1, s2 = w & 4 ? 1 : -1;
-      const double products[4] = {s1 * s2, s0 * s2, s0 * s1, s0 * s1 * s2};
-      base[w] = products[mode];
-      moment += base[w] * x[w];
-    }
+    for (int w = 0; w < kNodes; ++w) moment += base[w] * x[w];
+    std::array<double, kNodes> gamma;
     Vector3 rate = Vector3::Zero();  // q = sum_w gamma_w v_w
     for (int w = 0; w < kNodes; ++w) {
       gamma[w] = base[w] - moment.dot(g.shape_gradient[0][w]);
@@ -148,10 +185,7 @@ HourglassForces hourglass_forces(const HexGeometry& g, const NodeVectors& x, con
 
 std::array<Tensor3, kPoints> velocity_gradients(const HexGeometry& g, const NodeVectors& v) {
   std::array<Tensor3, kPoints> l;
-  for (int q = 0; q < g.points; ++q) {
-    l[q].setZero();
-    for (int a = 0; a < kNodes; ++a) l[q] += v[a] * g.shape_gradient[q][a].transpose();
-  }
+  for (int q = 0; q < g.points; ++q) l[q] = sum_of_outer_products(v, g.shape_gradient[q].data());
   return l;
 }
 
