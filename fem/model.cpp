@@ -266,8 +266,11 @@ void ExplicitModel::step() {
     displacement_.local_element(i) += dt * velocity_.local_element(i);
   {
     ScopedTimer timer(profile_.communication);
-    displacement_.update_ghost_values();
-    velocity_.update_ghost_values();
+    // Both exchanges in flight at once (their own channels): one wait instead of two.
+    displacement_.update_ghost_values_start(0);
+    velocity_.update_ghost_values_start(1);
+    displacement_.update_ghost_values_finish();
+    velocity_.update_ghost_values_finish();
   }
   time_ += dt;
   compute_forces(true, dt);
@@ -355,8 +358,10 @@ void ExplicitModel::compute_forces(bool advance_material, double dt) {
     }
   }
   ScopedTimer timer(profile_.communication);
-  internal_force_.compress(VectorOperation::add);
-  external_force_.compress(VectorOperation::add);
+  internal_force_.compress_start(0, VectorOperation::add);
+  external_force_.compress_start(1, VectorOperation::add);
+  internal_force_.compress_finish(VectorOperation::add);
+  external_force_.compress_finish(VectorOperation::add);
   // One reduction for both: any rank's new exposure, and the smallest step (max of -dt).
   double largest[2] = {exposure_changed_ ? 1.0 : 0.0, -min_dt};
   Utilities::MPI::max(largest, comm_, largest);
@@ -591,11 +596,12 @@ RingMeasures ExplicitModel::measure() const {
     }
     const NodeVectors x = positions(e), v = gather(whole_step_velocity_, e);
     const Vector3 c = centroid(x), vc = centroid(v);
+    const double r = radius_of(c);
     mass += e.mass;
-    radius_sum += e.mass * radius_of(c);
+    radius_sum += e.mass * r;
     velocity_sum += e.mass * radial_unit(c).dot(vc);
-    r_min = std::min(r_min, radius_of(c));
-    r_max = std::max(r_max, radius_of(c));
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
     for (const Vector3& p : x) {
       z_min = std::min(z_min, p[2]);
       z_max = std::max(z_max, p[2]);
