@@ -71,6 +71,10 @@ class FemRun {
   // The driver's state in a checkpoint.
   double next_history_ = 0, next_snapshot_ = 0, next_progress_ = 0, next_checkpoint_ = 0;  ///< [s]
   double earlier_wall_ = 0;  ///< wall time of the segments before the last restart [s]
+  /// This segment's time loop (from its first step to its last), for the stepping rate.
+  Clock::time_point loop_started_ = Clock::now();
+  double loop_wall_ = 0;  ///< [s]
+  long loop_steps_ = 0;   ///< steps taken in it
 };
 
 Parameters read_case(const RunOptions& options) {
@@ -195,14 +199,22 @@ void FemRun::write_checkpoint() {
 int FemRun::execute() {
   start_outputs();
   install_stop_handlers();
+  loop_started_ = Clock::now();
+  const long steps_before = model_->steps();
   int signal = 0;
+  const auto end_loop = [&]() {
+    loop_wall_ = std::chrono::duration<double>(Clock::now() - loop_started_).count();
+    loop_steps_ = model_->steps() - steps_before;
+  };
   try {
     while (signal == 0 && model_->time() < scene_.end_time * (1 - 1e-12)) signal = advance();
   } catch (const OutputError&) {
     throw;  // not a numerical failure: main() reports it with its own exit status
   } catch (const std::runtime_error& e) {
+    end_loop();
     return finish(RunStatus::numerical_failure, 0, e.what());
   }
+  end_loop();
   return finish(signal != 0 ? RunStatus::interrupted : RunStatus::completed, signal, "");
 }
 
@@ -225,6 +237,12 @@ JsonObject FemRun::summary(RunStatus status, double wall) const {
   s.number("ring_mass_kg", model.total_mass()).number("final_time_s", model.time());
   s.integer("n_steps", model.steps()).integer("ranks", ranks_).number("wall_time_s", wall);
   s.number("element_steps_per_s", element_steps / wall);
+  // The time loop alone (this segment's steps over its wall time, with the diagnostics and
+  // snapshots taken in it): without the setup before it and the final outputs after it.
+  const double setup = std::chrono::duration<double>(loop_started_ - started_).count();
+  s.number("setup_wall_time_s", setup);
+  s.number("stepping_element_steps_per_s",
+           loop_wall_ > 0 ? double(model.n_elements()) * loop_steps_ / loop_wall_ : NAN);
   const double hourglass = model.hourglass_work();
   if (scene_.settings.one_point) {  // LS-DYNA's guide: below 0.1 of the internal energy
     s.number("hourglass_work_j", hourglass);

@@ -35,7 +35,8 @@ CASES = [
 QUICK = {"ring_1x1": ["--end-time", "30e-6"]}
 FILES = ["history.csv", "fragments.csv", "fragment_count.csv", "bore_pressure.csv", "profile.csv"]
 MEASURED = {"wall_time_s", "particle_steps_per_s", "peak_memory_bytes_per_particle", "profile_s",
-            "exchange", "element_steps_per_s", "profile", "threads"}
+            "exchange", "element_steps_per_s", "profile", "threads", "setup_wall_time_s",
+            "stepping_element_steps_per_s"}
 
 
 def run(out, quick):
