@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ringfrag::fem {
 namespace {
@@ -37,6 +38,20 @@ const ReferenceHex& reference() {
   return r;
 }
 
+/// sum_v a_v b_v^T, element by element (Eigen's sum of outer products built a temporary matrix
+/// per term: about twice as long).
+Tensor3 sum_of_outer_products(const std::array<Vector3, kNodes>& a, const Vector3* b) {
+  Tensor3 sum;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int v = 0; v < kNodes; ++v) s += a[v][i] * b[v][j];
+      sum(i, j) = s;
+    }
+  }
+  return sum;
+}
+
 }  // namespace
 
 double shape_value(int point, int node) { return reference().value[point][node]; }
@@ -45,8 +60,7 @@ HexGeometry hex_geometry(const NodeVectors& x) {
   const ReferenceHex& ref = reference();
   HexGeometry g;
   for (int q = 0; q < kPoints; ++q) {
-    Tensor3 jacobian = Tensor3::Zero();  // J_ij = d x_i / d xi_j
-    for (int v = 0; v < kNodes; ++v) jacobian += x[v] * ref.derivative[q][v].transpose();
+    const Tensor3 jacobian = sum_of_outer_products(x, ref.derivative[q]);  // d x_i / d xi_j
     const double det = jacobian.determinant();
     if (!(det > 0)) g.inverted = true;
     const Tensor3 inverse_transpose = jacobian.inverse().transpose();
@@ -58,46 +72,106 @@ HexGeometry hex_geometry(const NodeVectors& x) {
   return g;
 }
 
+namespace {
+
+/// Flanagan & Belytschko's (1981, Eq. 79) closed form of dV/dx_v for a trilinear hexahedron,
+/// their node permutation table in deal.II's numbering: row v lists the nodes that play their
+/// nodes 1 ... 8 for node v (their node I is ours {0, 1, 3, 2, 4, 5, 7, 6}[I - 1]).
+constexpr int kVolumeStencil[kNodes][kNodes] = {{0, 1, 3, 2, 4, 5, 7, 6}, {1, 3, 2, 0, 5, 7, 6, 4},
+                                                {2, 0, 1, 3, 6, 4, 5, 7}, {3, 2, 0, 1, 7, 6, 4, 5},
+                                                {4, 6, 7, 5, 0, 2, 3, 1}, {5, 4, 6, 7, 1, 0, 2, 3},
+                                                {6, 7, 5, 4, 2, 3, 1, 0}, {7, 5, 4, 6, 3, 1, 0, 2}};
+
+/// 12 dV/dx_av of node v for the component a whose cyclic successors hold the coordinates y
+/// and z: Eq. 79 of Flanagan & Belytschko (1981) with p = kVolumeStencil[v] (p[k]: their k + 1).
+/// A template, so that the node indices are constants and the 24 evaluations share terms.
+template <int v>
+double twelve_volume_derivative(const double* y, const double* z) {
+  constexpr const int* p = kVolumeStencil[v];
+  return y[p[1]] * ((z[p[5]] - z[p[2]]) - (z[p[3]] - z[p[4]])) + y[p[2]] * (z[p[1]] - z[p[3]]) +
+         y[p[3]] * ((z[p[2]] - z[p[7]]) - (z[p[4]] - z[p[1]])) +
+         y[p[4]] * ((z[p[7]] - z[p[5]]) - (z[p[1]] - z[p[3]])) + y[p[5]] * (z[p[4]] - z[p[1]]) +
+         y[p[7]] * (z[p[3]] - z[p[4]]);
+}
+
+/// J at the element's centre (dN_v / dxi = +-1/4 per direction), from the coordinates c[d][v].
+Tensor3 centre_jacobian(const double (&c)[3][kNodes]) {
+  Tensor3 j;
+  for (int i = 0; i < 3; ++i) {
+    double column[3] = {0, 0, 0};
+    for (int v = 0; v < kNodes; ++v) {
+      for (int d = 0; d < 3; ++d) column[d] += ((v >> d) & 1 ? 0.25 : -0.25) * c[i][v];
+    }
+    for (int d = 0; d < 3; ++d) j(i, d) = column[d];
+  }
+  return j;
+}
+
+/// 12 dV/dx_v of every node, from the coordinates c[d][v] (any origin).
+template <int... v>
+void twelve_volume_derivatives(const double (&c)[3][kNodes],
+                               std::array<Vector3, kNodes>& derivative,
+                               std::integer_sequence<int, v...>) {
+  ((derivative[v] =
+        Vector3(twelve_volume_derivative<v>(c[1], c[2]), twelve_volume_derivative<v>(c[2], c[0]),
+                twelve_volume_derivative<v>(c[0], c[1]))),
+   ...);
+}
+
+}  // namespace
+
 HexGeometry uniform_strain_geometry(const NodeVectors& x) {
-  const ReferenceHex& ref = reference();
+  // Coordinates relative to node 0 (dV/dx is translation-invariant; the differences keep the
+  // round-off at that of the element's size, not of its distance from the origin).
+  double c[3][kNodes];
+  for (int v = 0; v < kNodes; ++v) {
+    for (int d = 0; d < 3; ++d) c[d][v] = x[v][d] - x[0][d];
+  }
   HexGeometry g;
   g.points = 1;
-  std::array<Vector3, kNodes> integral;  // int grad N_v dV = sum_q w_q cof(J_q) dN_v / dxi
-  for (Vector3& i : integral) i.setZero();
-  for (int q = 0; q < kPoints; ++q) {
-    Tensor3 jacobian = Tensor3::Zero();
-    for (int v = 0; v < kNodes; ++v) jacobian += x[v] * ref.derivative[q][v].transpose();
-    Tensor3 cofactor;  // det(J) J^-T: columns j1 x j2, j2 x j0, j0 x j1
-    for (int k = 0; k < 3; ++k)
-      cofactor.col(k) = jacobian.col((k + 1) % 3).cross(jacobian.col((k + 2) % 3));
-    g.volume += ref.weight * jacobian.determinant();
-    for (int v = 0; v < kNodes; ++v) integral[v] += ref.weight * (cofactor * ref.derivative[q][v]);
-  }
-  Tensor3 centre = Tensor3::Zero();  // J at the centre: dN_v / dxi = +-1/4 per direction
+  std::array<Vector3, kNodes>& derivative = g.shape_gradient[0];  // 12 dV/dx_v, then / V
+  twelve_volume_derivatives(c, derivative, std::make_integer_sequence<int, kNodes>());
+  double volume = 0;  // V = sum_v x_v . dV/dx_v / 3 (V is linear in each coordinate's values)
   for (int v = 0; v < kNodes; ++v) {
-    const Vector3 slope(v & 1 ? 0.25 : -0.25, v & 2 ? 0.25 : -0.25, v & 4 ? 0.25 : -0.25);
-    centre += x[v] * slope.transpose();
+    for (int d = 0; d < 3; ++d) volume += c[d][v] * derivative[v][d];
   }
-  g.inverted = !(g.volume > 0) || !(centre.determinant() > 0);
-  for (int v = 0; v < kNodes; ++v) g.shape_gradient[0][v] = integral[v] / g.volume;
+  g.volume = volume / 36.0;
+  g.inverted = !(g.volume > 0) || !(centre_jacobian(c).determinant() > 0);
+  const double scale = 1.0 / (12.0 * g.volume);  // one division, not one per component
+  for (int v = 0; v < kNodes; ++v) derivative[v] *= scale;
   g.volume_weight[0] = g.volume;
   return g;
 }
+
+namespace {
+
+/// The hourglass base vectors Gamma_a (a = 1 ... 4): the sign products s1 s2, s0 s2, s0 s1 and
+/// s0 s1 s2 of node v's corner signs s_d = +-1, which no linear field has.
+struct HourglassBase {
+  double gamma[4][kNodes];
+  constexpr HourglassBase() : gamma() {
+    for (int w = 0; w < kNodes; ++w) {
+      const double s0 = w & 1 ? 1 : -1, s1 = w & 2 ? 1 : -1, s2 = w & 4 ? 1 : -1;
+      gamma[0][w] = s1 * s2;
+      gamma[1][w] = s0 * s2;
+      gamma[2][w] = s0 * s1;
+      gamma[3][w] = s0 * s1 * s2;
+    }
+  }
+};
+constexpr HourglassBase kHourglassBase;
+
+}  // namespace
 
 HourglassForces hourglass_forces(const HexGeometry& g, const NodeVectors& x, const NodeVectors& v,
                                  double stiffness) {
   HourglassForces out;
   for (Vector3& f : out.force) f.setZero();
   for (int mode = 0; mode < 4; ++mode) {
-    // Gamma: the sign products that no linear field has (corner signs s_d = +-1 of node v).
-    std::array<double, kNodes> base, gamma;
+    const double* base = kHourglassBase.gamma[mode];
     Vector3 moment = Vector3::Zero();  // sum_w Gamma_w x_w
-    for (int w = 0; w < kNodes; ++w) {
-      const double s0 = w & 1 ? 1 : -1, s1 = w & 2 ? 1 : -1, s2 = w & 4 ? 1 : -1;
-      const double products[4] = {s1 * s2, s0 * s2, s0 * s1, s0 * s1 * s2};
-      base[w] = products[mode];
-      moment += base[w] * x[w];
-    }
+    for (int w = 0; w < kNodes; ++w) moment += base[w] * x[w];
+    std::array<double, kNodes> gamma;
     Vector3 rate = Vector3::Zero();  // q = sum_w gamma_w v_w
     for (int w = 0; w < kNodes; ++w) {
       gamma[w] = base[w] - moment.dot(g.shape_gradient[0][w]);
@@ -111,10 +185,7 @@ HourglassForces hourglass_forces(const HexGeometry& g, const NodeVectors& x, con
 
 std::array<Tensor3, kPoints> velocity_gradients(const HexGeometry& g, const NodeVectors& v) {
   std::array<Tensor3, kPoints> l;
-  for (int q = 0; q < g.points; ++q) {
-    l[q].setZero();
-    for (int a = 0; a < kNodes; ++a) l[q] += v[a] * g.shape_gradient[q][a].transpose();
-  }
+  for (int q = 0; q < g.points; ++q) l[q] = sum_of_outer_products(v, g.shape_gradient[q].data());
   return l;
 }
 
@@ -166,9 +237,12 @@ Vector3 face_area_vector(const NodeVectors& x, int face) {
 }
 
 double characteristic_length(const NodeVectors& x, double volume) {
-  double largest_area = 0;
-  for (int face = 0; face < 6; ++face)
-    largest_area = std::max(largest_area, face_area_vector(x, face).norm());
+  double largest_area = 0;  // |face_area_vector|: its orientation does not change the norm
+  for (int face = 0; face < 6; ++face) {
+    const std::array<int, 4> n = face_nodes(face);
+    const double area = (0.5 * (x[n[3]] - x[n[0]]).cross(x[n[2]] - x[n[1]])).norm();
+    largest_area = std::max(largest_area, area);
+  }
   return volume / largest_area;
 }
 

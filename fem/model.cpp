@@ -87,6 +87,7 @@ void ExplicitModel::setup(const MeshData& mesh, Vector3 initial_velocity) {
   create_mesh(mesh);
   create_vectors();
   std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+  elements_.reserve(triangulation_.n_locally_owned_active_cells());
   for (const auto& cell : dof_handler_.active_cell_iterators()) {
     if (!cell->is_locally_owned()) continue;
     cell->get_dof_indices(dofs);
@@ -186,7 +187,10 @@ ExplicitModel::Element ExplicitModel::create_element(
     for (int v = 0; v < kNodes; ++v)
       e.node_mass[v] += shape_value(q, v) * rho0 * g.volume_weight[q];
     e.point_mass[q] = points_ == 1 ? (q == 0 ? e.mass : 0.0) : rho0 * g.volume_weight[q];
-    e.state[q] = material_.initial_state(8ull * cell->index() + q, point_location(x, q));
+    // The points an element does not use (a one-point element's 1 ... 7) keep the default
+    // state: nothing reads them.
+    if (q < points_)
+      e.state[q] = material_.initial_state(8ull * cell->index() + q, point_location(x, q));
     e.energy[q] = material_.initial_specific_internal_energy();
     e.stress[q].setZero();
   }
@@ -225,13 +229,12 @@ NodeVectors ExplicitModel::gather(const Vector& field, const Element& e) const {
   return out;
 }
 
-NodeVectors ExplicitModel::positions(const Element& e, double velocity_shift) const {
+NodeVectors ExplicitModel::positions(const Element& e) const {
   NodeVectors x;
   for (int v = 0; v < kNodes; ++v) {
     for (int d = 0; d < 3; ++d) {
       const unsigned i = e.dofs[3 * v + d];
-      x[v][d] = reference_.local_element(i) + displacement_.local_element(i) +
-                velocity_shift * velocity_.local_element(i);
+      x[v][d] = reference_.local_element(i) + displacement_.local_element(i);
     }
   }
   return x;
@@ -263,8 +266,11 @@ void ExplicitModel::step() {
     displacement_.local_element(i) += dt * velocity_.local_element(i);
   {
     ScopedTimer timer(profile_.communication);
-    displacement_.update_ghost_values();
-    velocity_.update_ghost_values();
+    // Both exchanges in flight at once (their own channels): one wait instead of two.
+    displacement_.update_ghost_values_start(0);
+    velocity_.update_ghost_values_start(1);
+    displacement_.update_ghost_values_finish();
+    velocity_.update_ghost_values_finish();
   }
   time_ += dt;
   compute_forces(true, dt);
@@ -352,10 +358,15 @@ void ExplicitModel::compute_forces(bool advance_material, double dt) {
     }
   }
   ScopedTimer timer(profile_.communication);
-  internal_force_.compress(VectorOperation::add);
-  external_force_.compress(VectorOperation::add);
-  if (Utilities::MPI::max(exposure_changed_ ? 1 : 0, comm_) > 0) share_exposure();
-  stable_time_step_ = settings_.safety_factor * Utilities::MPI::min(min_dt, comm_);
+  internal_force_.compress_start(0, VectorOperation::add);
+  external_force_.compress_start(1, VectorOperation::add);
+  internal_force_.compress_finish(VectorOperation::add);
+  external_force_.compress_finish(VectorOperation::add);
+  // One reduction for both: any rank's new exposure, and the smallest step (max of -dt).
+  double largest[2] = {exposure_changed_ ? 1.0 : 0.0, -min_dt};
+  Utilities::MPI::max(largest, comm_, largest);
+  if (largest[0] > 0) share_exposure();
+  stable_time_step_ = settings_.safety_factor * -largest[1];
 }
 
 HexGeometry ExplicitModel::geometry(const NodeVectors& x) const {
@@ -363,13 +374,15 @@ HexGeometry ExplicitModel::geometry(const NodeVectors& x) const {
 }
 
 double ExplicitModel::update_element(Element& e, double dt) {
-  const NodeVectors x = positions(e, 0.0);
+  const NodeVectors x = positions(e);
   const HexGeometry now = geometry(x);
   const double l = characteristic_length(x, now.volume);
   const NodeVectors v = gather(velocity_, e);
   double dilatation = 0;
   if (dt > 0) {
-    const HexGeometry mid = geometry(positions(e, -0.5 * dt));
+    NodeVectors x_mid;  // x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2}
+    for (int a = 0; a < kNodes; ++a) x_mid[a] = x[a] + (-0.5 * dt) * v[a];
+    const HexGeometry mid = geometry(x_mid);
     if (mid.inverted || now.inverted) {
       erode(e, true);
       return std::numeric_limits<double>::infinity();
@@ -438,7 +451,7 @@ void ExplicitModel::advance_points(Element& e, const HexGeometry& mid,
     e.stress[q] = updated;
   }
   e.sound_speed = sound_speed;
-  if (erodes_by_failure(e.state, std::min(settings_.erosion_failed_points, points_)))
+  if (erodes_by_failure(e.state, std::min(settings_.erosion_failed_points, points_), points_))
     erode(e, false);
 }
 
@@ -581,13 +594,14 @@ RingMeasures ExplicitModel::measure() const {
       eroded_mass += e.mass;
       continue;
     }
-    const NodeVectors x = positions(e, 0.0), v = gather(whole_step_velocity_, e);
+    const NodeVectors x = positions(e), v = gather(whole_step_velocity_, e);
     const Vector3 c = centroid(x), vc = centroid(v);
+    const double r = radius_of(c);
     mass += e.mass;
-    radius_sum += e.mass * radius_of(c);
+    radius_sum += e.mass * r;
     velocity_sum += e.mass * radial_unit(c).dot(vc);
-    r_min = std::min(r_min, radius_of(c));
-    r_max = std::max(r_max, radius_of(c));
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
     for (const Vector3& p : x) {
       z_min = std::min(z_min, p[2]);
       z_max = std::max(z_max, p[2]);
@@ -616,18 +630,21 @@ RingMeasures ExplicitModel::measure() const {
   m.ring.total_energy = m.ring.kinetic_energy + m.ring.internal_energy;
   m.external_work = sums[8];
   m.damping_work = sums[9];
-  m.ring.max_damage = Utilities::MPI::max(m.ring.max_damage, comm_);
-  r_min = Utilities::MPI::min(r_min, comm_);
-  r_max = Utilities::MPI::max(r_max, comm_);
-  m.length = Utilities::MPI::max(z_max, comm_) - Utilities::MPI::min(z_min, comm_);
-  m.max_radius = Utilities::MPI::max(node_r_max, comm_);
+  // The extremes in one reduction: the minima as maxima of their negatives.
+  double largest[] = {m.ring.max_damage, r_max, -r_min, z_max, -z_min, node_r_max};
+  Utilities::MPI::max(largest, comm_, largest);
+  m.ring.max_damage = largest[0];
+  r_max = largest[1];
+  r_min = -largest[2];
+  m.length = largest[3] + largest[4];
+  m.max_radius = largest[5];
   // Pass 2: hoop stress of the mid-wall third (the elements whose centroid lies in it, by the
   // rule both solvers share), and the mean applied bore pressure.
   const MidWallBand band(m.ring.mean_radius, r_min, r_max);
   double hoop[] = {0, 0, 0, 0};  // hoop sum, points, p A sum, A sum
   for (const Element& e : elements_) {
     if (e.eroded) continue;
-    const NodeVectors x = positions(e, 0.0);
+    const NodeVectors x = positions(e);
     const Vector3 c = centroid(x);
     if (band.contains(radius_of(c))) {
       for (int q = 0; q < points_; ++q) hoop[0] += hoop_component(e.stress[q], c);
@@ -691,7 +708,7 @@ std::vector<ElementPiece> ExplicitModel::element_pieces() const {
     p.neighbours = e.neighbours;
     p.mass = e.mass;
     p.eroded = e.eroded;
-    p.centre = centroid(positions(e, 0.0));
+    p.centre = centroid(positions(e));
     p.velocity = centroid(gather(whole_step_velocity_, e));
     out.push_back(p);
   }
@@ -702,7 +719,7 @@ std::vector<PointSample> ExplicitModel::point_samples() const {
   std::vector<PointSample> out;
   for (const Element& e : elements_) {
     if (e.eroded) continue;
-    const NodeVectors x = positions(e, 0.0);
+    const NodeVectors x = positions(e);
     for (int q = 0; q < points_; ++q) out.push_back(sample(e, x, q));
   }
   return out;
@@ -739,7 +756,7 @@ std::array<TracerState, kTracers> ExplicitModel::point_states(
   for (const Element& e : elements_) {
     for (int t = 0; t < kTracers; ++t) {
       if (e.cell_index != ids[t].cell || e.eroded) continue;
-      const PointSample p = sample(e, positions(e, 0.0), ids[t].point);
+      const PointSample p = sample(e, positions(e), ids[t].point);
       const TracerState s{radius_of(p.position), p.position[2],    p.hoop_stress, p.radial_stress,
                           p.axial_stress,        p.plastic_strain, p.temperature, p.damage};
       const auto f = s.fields();
@@ -762,7 +779,7 @@ std::string ExplicitModel::write_mesh(const std::string& dir, unsigned int index
   for (const Element& e : elements_) {
     const unsigned c = e.active_cell_index;
     shown[c] = !e.eroded;
-    const NodeVectors x = positions(e, 0.0);
+    const NodeVectors x = positions(e);
     for (int q = 0; q < points_; ++q) {
       damage[c] += e.state[q].damage / points_;
       plastic[c] += e.state[q].plastic_strain / points_;
@@ -805,6 +822,11 @@ std::string ExplicitModel::write_mesh(const std::string& dir, unsigned int index
   out.add_data_vector(rank, "rank");
   const MappingQEulerian<3, Vector> mapping(1, dof_handler_, displacement_);
   out.build_patches(mapping);
+  // zlib's fastest level: deal.II's default (best) took a tenth of a 2-rank 0.75 mm ring run
+  // to 8 us (3 snapshots); the files are 1.1-1.3x larger, their data the same.
+  DataOutBase::VtkFlags flags;
+  flags.compression_level = DataOutBase::VtkFlags::best_speed;
+  out.set_flags(flags);
   return out.write_vtu_with_pvtu_record(dir + "/", "mesh", index, comm_, 4);
 }
 
