@@ -34,14 +34,19 @@ class Kernel {
     return normalisation_ / (power(h) * h * h) * shape_derivative_over_q(type_, q, 1.0 / q);
   }
 
-  /// gradient_factor of n pairs from their squared distances and smoothing lengths, in place:
-  /// h[i] becomes gradient_factor(sqrt(r2[i]), h[i]). One loop per kernel, without branches, so
-  /// it vectorises (in place, so that no overlap check sends it to the scalar version).
-  void gradient_factors(std::size_t n, const double* r2, double* h) const {
+  /// gradient_factor of n pairs from their squared distances and smoothing lengths:
+  /// out[i] = gradient_factor(sqrt(r2[i]), h[i]), computed in double and stored as Out (the
+  /// pair lists keep float: docs/sph.md, "Neighbour lists with a skin"). One loop per kernel,
+  /// without branches, so it vectorises.
+  template <class Out>
+  void gradient_factors(std::size_t n, const double* __restrict r2, const double* __restrict h,
+                        Out* __restrict out) const {
     if (type_ == KernelType::cubic_spline) {
-      for (std::size_t i = 0; i < n; ++i) h[i] = factor<KernelType::cubic_spline>(r2[i], h[i]);
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = static_cast<Out>(factor<KernelType::cubic_spline>(r2[i], h[i]));
     } else {
-      for (std::size_t i = 0; i < n; ++i) h[i] = factor<KernelType::wendland_c2>(r2[i], h[i]);
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = static_cast<Out>(factor<KernelType::wendland_c2>(r2[i], h[i]));
     }
   }
 

@@ -145,16 +145,16 @@ class NeighbourSearch {
   /// current positions, in the candidates' order. Every candidate is written and kept only if
   /// it is a neighbour: no unpredictable branch.
   void select(const Particles<dim>& p) {
-    select(p, nullptr, [](std::size_t, std::size_t, const double*) {});
+    select<false>(p, [](std::size_t, std::size_t, const double*, const double*) {});
   }
 
-  /// As select(p), and writes h_ab = (h_a + h_b) / 2 of every neighbour to pair_smoothing
-  /// (indexed like the lists, slot_count() entries), then calls done(begin(a), end(a), r2) for
-  /// each particle a right after its selection, while its entries are still in cache; r2[i] is
-  /// squared_distance of entry begin(a) + i. The squared distances are not kept: the pair loops
-  /// take them from the positions they read anyway (8 bytes per slot less).
-  template <class Done>
-  void select(const Particles<dim>& p, double* pair_smoothing, Done&& done) {
+  /// As select(p), and calls done(begin(a), end(a), r2, h_ab) for each particle a right after
+  /// its selection, while its entries are still in cache: r2[i] is squared_distance of entry
+  /// begin(a) + i and h_ab[i] its (h_a + h_b) / 2 (nullptr without `with_smoothing`), both in a
+  /// buffer of the thread's. Neither is kept: the pair loops take the distances from the
+  /// positions they read anyway, and the caller keeps what it derives (the kernel gradients).
+  template <bool with_smoothing = true, class Done>
+  void select(const Particles<dim>& p, Done&& done) {
     const std::size_t n = p.n_real;
     // h of the active particles, -inf for removed ones: then 2 h_ab = h_a + h_b is -inf and the
     // pair fails the test support > 0, so the loop reads one array instead of two.
@@ -168,17 +168,19 @@ class NeighbourSearch {
     const double* x = p.position.data()->data();
 #pragma omp parallel
     {
-      std::vector<double> r2;  // one particle's squared distances, this thread's
+      std::vector<double> r2, h_ab;  // one particle's pairs, this thread's
 #pragma omp for schedule(dynamic, 256)
       for (std::size_t a = 0; a < n; ++a) {
         if (!p.active[a]) {
           end_[a] = offset_[a];
           continue;
         }
-        if (r2.size() < offset_[a + 1] - offset_[a]) r2.resize(offset_[a + 1] - offset_[a]);
-        end_[a] = pair_smoothing ? select_of<true>(a, x, r2.data(), pair_smoothing)
-                                 : select_of<false>(a, x, r2.data(), nullptr);
-        done(offset_[a], end_[a], r2.data());
+        if (r2.size() < offset_[a + 1] - offset_[a]) {
+          r2.resize(offset_[a + 1] - offset_[a]);
+          if (with_smoothing) h_ab.resize(r2.size());
+        }
+        end_[a] = select_of<with_smoothing>(a, x, r2.data(), h_ab.data());
+        done(offset_[a], end_[a], r2.data(), with_smoothing ? h_ab.data() : nullptr);
       }
     }
   }
@@ -219,7 +221,8 @@ class NeighbourSearch {
   /// candidates' order, their squared distances to r2 from r2[0] on; returns the end. r^2 is
   /// summed as squared_distance sums it on both paths, so the vector and the scalar path give
   /// the same bits. With AVX-512, 8 candidates at a time: gathers, one compare, compressed
-  /// stores of the kept ones. With_smoothing: h_ab of the kept ones to pair_smoothing too.
+  /// stores of the kept ones. With_smoothing: h_ab of the kept ones to pair_smoothing too (from
+  /// pair_smoothing[0] on).
   template <bool with_smoothing>
   std::size_t select_of(std::size_t a, const double* x, double* r2_out, double* pair_smoothing) {
     const double* h = selection_smoothing_.data();  // the search radii: the cutoff
@@ -250,7 +253,7 @@ class NeighbourSearch {
       if constexpr (with_smoothing) {
         const __m512d kernel_h =
             _mm512_add_pd(_mm512_set1_pd(ka), _mm512_mask_i32gather_pd(zero, 0xFF, b, kh, 8));
-        _mm512_mask_compressstoreu_pd(&pair_smoothing[k], keep,
+        _mm512_mask_compressstoreu_pd(&pair_smoothing[k - offset_[a]], keep,
                                       _mm512_mul_pd(_mm512_set1_pd(0.5), kernel_h));
       }
       k += static_cast<std::size_t>(__builtin_popcount(keep));
@@ -262,7 +265,7 @@ class NeighbourSearch {
       const double support = ha + h[b];  // 2 h_ab
       neighbours_[k] = b;
       r2_out[k - offset_[a]] = r2;
-      if constexpr (with_smoothing) pair_smoothing[k] = 0.5 * (ka + kh[b]);
+      if constexpr (with_smoothing) pair_smoothing[k - offset_[a]] = 0.5 * (ka + kh[b]);
       k += (r2 < support * support) & (support > 0);
     }
     return k;

@@ -68,7 +68,8 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *volume = in.volume, *alpha = in.viscosity_linear,
-               *beta = in.viscosity_quadratic, *gradient_factor = in.gradient_factor;
+               *beta = in.viscosity_quadratic;
+  const float* gradient_factor = in.gradient_factor;
   const int* material_of = in.material;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
@@ -156,8 +157,8 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *alpha = in.viscosity_linear,
-               *beta = in.viscosity_quadratic, *gradient_factor = in.gradient_factor,
-               *stress_over_rho2 = in.stress_over_rho2;
+               *beta = in.viscosity_quadratic, *stress_over_rho2 = in.stress_over_rho2;
+  const float* gradient_factor = in.gradient_factor;
   const double* corrected_stress = in.corrected_stress_over_rho2;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
@@ -265,8 +266,8 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
   const pair_detail::Centre<dim> centre(in, a);
   const double mb = centre.mass;  // every neighbour's mass
   const double *position = in.position, *velocity = in.velocity, *density = in.density,
-               *smoothing = in.smoothing_length, *sound_speed = in.sound_speed, *volume = in.volume,
-               *gradient_factor = in.gradient_factor;
+               *smoothing = in.smoothing_length, *sound_speed = in.sound_speed, *volume = in.volume;
+  const float* gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
   // A fluid's stress is -p I, so its stress power needs only the trace of `weighted`: one
   // sum instead of dim^2 (the accumulators no longer spill out of the registers).
@@ -308,7 +309,8 @@ ForceSums<dim> uniform_fluid_force_sums(const PairInputs<dim>& in, std::size_t a
   const double mb = centre.mass;  // every neighbour's mass
   const double *position = in.position, *velocity = in.velocity, *density = in.density,
                *smoothing = in.smoothing_length, *sound_speed = in.sound_speed,
-               *gradient_factor = in.gradient_factor, *pressure_over_rho2 = in.pressure_over_rho2;
+               *pressure_over_rho2 = in.pressure_over_rho2;
+  const float* gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
   double mass_gradient[dim] = {}, acceleration[dim] = {};
 #pragma omp simd reduction(+ : mass_gradient[:dim], acceleration[:dim])
@@ -353,8 +355,8 @@ void artificial_stress_sum(const PairInputs<dim>& in, std::size_t a, std::size_t
   for (int i = 0; i < 9; ++i) ra[i] = in.artificial_stress[9 * a + i];
   const double spacing = in.particle_spacing;
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
-               *smoothing = in.smoothing_length, *gradient_factor = in.gradient_factor,
-               *artificial_stress = in.artificial_stress;
+               *smoothing = in.smoothing_length, *artificial_stress = in.artificial_stress;
+  const float* gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
   const int* material_of = in.material;
   const int material = in.material[a];

@@ -57,7 +57,8 @@ struct PairInputs {
   /// (nullptr: off, Eq. 1's sigma / rho^2 for every pair)
   const double* corrected_stress_over_rho2 = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
-  const double* gradient_factor;   ///< (dW/dr)/r at h_ab per entry [1/m^(dim+2)]
+  /// (dW/dr)/r at h_ab per entry [1/m^(dim+2)], in float (docs/sph.md, "Neighbour lists")
+  const float* gradient_factor;
 };
 
 /// The rates loop of particle a: sums that give L, d rho/dt and de/dt.

@@ -340,10 +340,10 @@ void Simulation<dim>::flag_uniform_fluids() {
 template <int dim>
 void Simulation<dim>::select_neighbours() {
   resize_discarding(pair_gradient_, search_.slot_count());  // rewritten below
-  // h_ab of each pair into pair_gradient_, turned into the kernel gradient factor in place.
-  double* factor = pair_gradient_.data();
-  search_.select(p_, factor, [&](std::size_t first, std::size_t end, const double* r2) {
-    kernel_.gradient_factors(end - first, r2, factor + first);
+  // The kernel gradient factor of each pair from the selection's r^2 and h_ab.
+  float* factor = pair_gradient_.data();
+  search_.select(p_, [&](std::size_t first, std::size_t end, const double* r2, const double* h) {
+    kernel_.gradient_factors(end - first, r2, h, factor + first);
   });
 }
 
@@ -864,7 +864,7 @@ std::vector<Vec<dim>> Simulation<dim>::pair_forces(Role from, Role on) const {
     // The neighbour list of a restricted to role `from` (one buffer per thread), summed by the
     // forces loop's own code.
     std::vector<std::uint32_t> neighbour;
-    std::vector<double> gradient_factor;
+    std::vector<float> gradient_factor;
 #pragma omp for schedule(dynamic, 256)
     for (std::size_t a = 0; a < p_.n_real; ++a) {
       if (!p_.active[a] || p_.role[a] != on) continue;

@@ -396,7 +396,7 @@ class Simulation {
   std::vector<Tensor3> stress_power_;
   /// Per neighbour-list entry: (dW/dr)/r at h_ab, from the neighbour selection, shared by the
   /// rates and the forces loops.
-  std::vector<double> pair_gradient_;
+  std::vector<float> pair_gradient_;
   std::vector<double> volume_;             ///< m / rho per particle at the start of the rates loop
   std::vector<Tensor3> stress_over_rho2_;  ///< sigma / rho^2 per particle (forces loop)
   /// sigma L^T / rho^2 per particle with L its kernel_correction (forces loop, momentum

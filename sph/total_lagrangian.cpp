@@ -48,7 +48,7 @@ Tensor3 padded(const Eigen::Matrix<double, dim, dim>& m) {
 
 template <int dim>
 void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>& search,
-                             const double* gradient_factor, std::size_t first_boundary_ghost,
+                             const float* gradient_factor, std::size_t first_boundary_ghost,
                              const Kernel<dim>& kernel, const CrackSurface<dim>* cracks) {
   const std::size_t n = p.n_real;
   // Entry k of a's list: a bond, another pair within the kernel support, or neither (the lists
@@ -111,9 +111,9 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
       Bond<dim>& bond = bonds_[kb++];
       const Vec<dim> reference = p.initial_position[b] - p.initial_position[a];  // X_b - X_a
       const double r2 = reference.squaredNorm();
-      double factor = 0.5 * (p.reference_smoothing_length[a] + p.reference_smoothing_length[b]);
-      const double h0 = factor;
-      kernel.gradient_factors(1, &r2, &factor);  // (dW/dr)/r at |X_ab|, h0_ab
+      const double h0 = 0.5 * (p.reference_smoothing_length[a] + p.reference_smoothing_length[b]);
+      double factor = 0;
+      kernel.gradient_factors(1, &r2, &h0, &factor);  // (dW/dr)/r at |X_ab|, h0_ab
       bond.other = b;
       bond.gradient = -factor * reference;  // grad_{X_a} W = factor (X_a - X_b)
       bond.hourglass_weight = kernel.value(std::sqrt(r2), h0) / std::max(r2, 1e-300);

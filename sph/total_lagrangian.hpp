@@ -92,7 +92,7 @@ class BondNetwork {
   /// mirrors, periodic images) are never bonds. `gradient_factor`: the lists' current (dW/dr)/r.
   /// `cracks`: the failed particles that cut bonds, none if null.
   void build(const Particles<dim>& p, const NeighbourSearch<dim>& search,
-             const double* gradient_factor, std::size_t first_boundary_ghost,
+             const float* gradient_factor, std::size_t first_boundary_ghost,
              const Kernel<dim>& kernel, const CrackSurface<dim>* cracks = nullptr);
 
   std::size_t bonds_begin(std::size_t a) const { return bond_offset_[a]; }
@@ -113,7 +113,7 @@ class BondNetwork {
   std::vector<std::size_t> bond_offset_, other_offset_;  ///< per real particle, CSR
   std::vector<Bond<dim>> bonds_;
   std::vector<std::uint32_t> other_neighbour_;
-  std::vector<double> other_gradient_factor_;
+  std::vector<float> other_gradient_factor_;
   std::vector<Tensor3> correction_inverse_;
   std::vector<std::uint8_t> detached_;
 };

@@ -31,7 +31,7 @@ struct Block {
   Particles<kDim> p;
   NeighbourSearch<kDim> search;
   BondNetwork<kDim> bonds;
-  std::vector<double> gradient_factor;
+  std::vector<float> gradient_factor;
   const Kernel<kDim> kernel{KernelType::cubic_spline};
   static constexpr double dx = 1e-3, rho = 7800;
 

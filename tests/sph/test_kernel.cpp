@@ -42,12 +42,12 @@ void check_kernel(KernelType type) {
   // The batched form (used per neighbour list) gives the same numbers, including r = 0 and
   // beyond the support, with the output written over the smoothing lengths.
   const std::vector<double> r = {0.0, 0.1 * h, 0.99 * h, h, 1.5 * h, 2.0 * h, 3.0 * h};
-  std::vector<double> r2, factors;
+  std::vector<double> r2, smoothing, factors(r.size());
   for (double x : r) {
     r2.push_back(x * x);
-    factors.push_back(h);
+    smoothing.push_back(h);
   }
-  w.gradient_factors(r.size(), r2.data(), factors.data());
+  w.gradient_factors(r.size(), r2.data(), smoothing.data(), factors.data());
   for (std::size_t i = 0; i < r.size(); ++i) {
     EXPECT_DOUBLE_EQ(factors[i], w.gradient_factor(r[i], h)) << r[i] / h;
   }

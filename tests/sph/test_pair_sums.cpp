@@ -25,7 +25,7 @@ struct Cloud {
   std::vector<int> material;
   std::vector<std::size_t> begin, end;
   std::vector<std::uint32_t> neighbour;
-  std::vector<double> gradient_factor;
+  std::vector<float> gradient_factor;  // as the solver keeps them
 
   std::size_t size() const { return mass.size(); }
 
@@ -286,7 +286,10 @@ TEST(PairSums, ArtificialStressTermsMatchGrayMonaghanSwift) {
       const Eigen::Vector3d x_ab = c.x(a) - c.x(b);
       const double h_ab = 0.5 * (c.smoothing[a] + c.smoothing[b]);
       const double f = kernel.value(x_ab.norm(), h_ab) / kernel.value(c.spacing, h_ab);
-      const Eigen::Vector3d grad = kernel.gradient_factor(x_ab.norm(), h_ab) * x_ab;
+      // the gradient factor rounded to float, as the lists keep it (the sum's algebra is
+      // checked here, not the factor's precision: docs/sph.md, "Neighbour lists")
+      const double factor = static_cast<float>(kernel.gradient_factor(x_ab.norm(), h_ab));
+      const Eigen::Vector3d grad = factor * x_ab;
       const Eigen::Matrix3d rb = Eigen::Matrix3d::Map(&c.artificial_stress[9 * b]);
       const Eigen::Vector3d term = c.mass[b] * std::pow(f, 4) * (ra + rb) * grad;
       expected += term;
