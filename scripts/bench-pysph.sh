@@ -3,7 +3,7 @@
 # solid-mechanics examples against our nearest scenes; prints a markdown table of particle-steps
 # per second and neighbour-pair interactions per second, and the ratios ours / PySPH.
 #
-#   bash scripts/bench-pysph.sh [OUT_DIR]      # default /tmp/bench-pysph; ~3 min on 2 vCPUs
+#   bash scripts/bench-pysph.sh [OUT_DIR]      # default /tmp/bench-pysph; ~2.5 min on 2 vCPUs
 #
 # Installs nothing. Needs: build/bin/ringfrag-sph (Release), python3-pysph (Debian 12: 1.0~b1,
 # `apt-get install -y python3-pysph`), python3-scipy and python3-h5py (the pair counts).
@@ -17,6 +17,7 @@
 #       against PySPH's 36,962. Kernels differ (ours cubic spline, h = 1.2 dx, support 2.4 dx;
 #       PySPH Gaussian, h = 1.3 dx, support 3h = 3.9 dx): PySPH has ~3.4x the neighbours per
 #       particle, which is why the pair-interaction rate is the fairer of the two figures here.
+#       A second row runs ours with h = 1.95 dx, the same support as PySPH's (3.9 dx).
 #   2D  ours `rubber rings` (cases/hard_rubber_rings.prm) vs PySPH rings.py: the same problem
 #       (Gray, Monaghan & Swift 2001 colliding rings, ri = 3 cm, ro = 4 cm, 2 mm gap, 0.059 c0,
 #       nu = 0.3975, artificial stress 0.3). Matched: dx = 0.5 mm (ours 1 mm in the case file)
@@ -118,6 +119,12 @@ echo "bench-pysph.sh: $(date '+%Y-%m-%d %H:%M'), load before: $(uptime | sed 's/
 run_ours taylor_bar taylor_bar.prm "$($py -c 'print(1.2 * 0.3175e-3)')" 1.75e-6 --dx 0.3175e-3
 run_pysph impact3d impact3d 40 3   # Gaussian: support 3 h
 row "taylor bar vs impact3d.py" 3D
+# The same bar with h = 1.95 dx: support 3.9 dx, impact3d's (3 x 1.3 dx), so that both codes
+# loop over about as many neighbours (ours 215 per particle in the compact bar, PySPH 174 in its
+# 5-layer plate); compared with the same impact3d run (~128 steps: dt grows with h)
+run_ours taylor_bar_h195 taylor_bar.prm "$($py -c 'print(1.95 * 0.3175e-3)')" 1.75e-6 \
+  --dx 0.3175e-3 --set "smoothing length factor=1.95"
+row "taylor bar, h = 1.95 dx, vs impact3d.py" 3D
 
 # 2D rings: dx = 0.5 mm and h = 1.5 dx like rings.py, ~200 steps each
 run_ours rubber_rings hard_rubber_rings.prm 0.75e-3 4.4e-4 --dx 0.5e-3 \
