@@ -54,13 +54,24 @@ void resize_discarding(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
-/// |x_ab|^2, with fused multiply-adds in coordinate order: the sum the neighbour selection
-/// takes of x_ab = x_a - x_b (both its paths), so a pair loop that recomputes it from the
-/// positions gets its bits.
+/// sum + x^2, fused where the target has FMA instructions. Without them (a build with
+/// RINGFRAG_NATIVE=OFF) std::fma is a library call, which made the pair loops several times
+/// longer under callgrind: there it is a plain multiply-add, in every place alike.
+inline double add_square(double x, double sum) {
+#if defined(__FMA__)
+  return std::fma(x, x, sum);
+#else
+  return sum + x * x;
+#endif
+}
+
+/// |x_ab|^2, summed in coordinate order with add_square: the sum the neighbour selection takes
+/// of x_ab = x_a - x_b (both its paths) and the candidate scan's scalar path, so a pair loop
+/// that recomputes it from the positions gets its bits.
 template <int dim>
 inline double squared_norm(const double* x_ab) {
   double r2 = 0;
-  for (int d = 0; d < dim; ++d) r2 = std::fma(x_ab[d], x_ab[d], r2);
+  for (int d = 0; d < dim; ++d) r2 = add_square(x_ab[d], r2);
   return r2;
 }
 
@@ -414,7 +425,7 @@ class NeighbourSearch {
       double r2 = 0;
       for (int d = 0; d < dim; ++d) {
         const double diff = x[d] - sorted_coordinate_[d][s];
-        r2 = std::fma(diff, diff, r2);
+        r2 = add_square(diff, r2);
       }
       const double support = reach + sorted_smoothing_[s];  // 2 h_ab + skin
       slot[used] = sorted_[s];
