@@ -36,7 +36,7 @@ class Kernel {
 
   /// gradient_factor of n pairs from their squared distances and smoothing lengths:
   /// out[i] = gradient_factor(sqrt(r2[i]), h[i]), computed in double and stored as Out (the
-  /// pair lists keep float: docs/sph.md, "Neighbour lists with a skin"). One loop per kernel,
+  /// pair lists keep float: docs/sph.md, "Memory per pair"). One loop per kernel,
   /// without branches, so it vectorises.
   template <class Out>
   void gradient_factors(std::size_t n, const double* __restrict r2, const double* __restrict h,

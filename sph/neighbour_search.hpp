@@ -188,7 +188,7 @@ class NeighbourSearch {
         }
         if (r2.size() < offset_[a + 1] - offset_[a]) {
           r2.resize(offset_[a + 1] - offset_[a]);
-          if (with_smoothing) h_ab.resize(r2.size());
+          if constexpr (with_smoothing) h_ab.resize(r2.size());
         }
         end_[a] = select_of<with_smoothing>(a, x, r2.data(), h_ab.data());
         done(offset_[a], end_[a], r2.data(), with_smoothing ? h_ab.data() : nullptr);
@@ -398,9 +398,9 @@ class NeighbourSearch {
 
   /// Appends to `slot` from entry `used` on the particles of sorted entries [begin, end) within
   /// reach + h_b of x (other than a itself); returns the new end. Each entry is written and
-  /// kept only if it qualifies: no branch. r^2 is summed with fused multiply-adds in coordinate
-  /// order on both paths, so the vector (AVX-512: 8 at a time, compressed stores) and the
-  /// scalar path give the same lists.
+  /// kept only if it qualifies: no branch. r^2 is summed in coordinate order with add_square's
+  /// fused multiply-adds on both paths, so the vector (AVX-512: 8 at a time, compressed stores)
+  /// and the scalar path give the same lists.
   std::size_t append_in_range(const Vec<dim>& x, double reach, std::uint32_t a, std::uint32_t begin,
                               std::uint32_t end, std::uint32_t* slot, std::size_t used) const {
     std::uint32_t s = begin;

@@ -57,7 +57,7 @@ struct PairInputs {
   /// (nullptr: off, Eq. 1's sigma / rho^2 for every pair)
   const double* corrected_stress_over_rho2 = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
-  /// (dW/dr)/r at h_ab per entry [1/m^(dim+2)], in float (docs/sph.md, "Neighbour lists")
+  /// (dW/dr)/r at h_ab per entry [1/m^(dim+2)], in float (docs/sph.md, "Memory per pair")
   const float* gradient_factor;
 };
 

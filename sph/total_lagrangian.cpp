@@ -149,8 +149,7 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
     const double volume = p.reference_volume[b];
     place += volume * x_ab * bond.gradient.transpose();
     motion += volume * v_ab * bond.gradient.transpose();
-    longest2 =
-        std::max(longest2, squared_distance<dim>(&in.position[dim * a], &in.position[dim * b]));
+    longest2 = std::max(longest2, squared_norm<dim>(x_ab.data()));
   }
   const Matrix correction_inverse = block<dim>(bonds.correction_inverse(a));
   const Matrix f = place * correction_inverse;
@@ -181,7 +180,7 @@ BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Parti
     const std::size_t b = bond.other;
     const double volume_b = p.reference_volume[b];
     const Vec<dim> x_ab = difference<dim>(in.position, a, b);
-    const double r2 = squared_distance<dim>(&in.position[dim * a], &in.position[dim * b]);
+    const double r2 = squared_norm<dim>(x_ab.data());  // the selection's sum: x_ab = -(x_a - x_b)
     // m_a dv_a/dt = V0_a V0_b (P_a K_a^-T + P_b K_b^-T) g_ab
     out.stress += (volume_a * volume_b * inverse_mass) *
                   ((stress_a + block<dim>(p.bond_stress[b])) * bond.gradient);

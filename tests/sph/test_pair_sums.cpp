@@ -287,7 +287,7 @@ TEST(PairSums, ArtificialStressTermsMatchGrayMonaghanSwift) {
       const double h_ab = 0.5 * (c.smoothing[a] + c.smoothing[b]);
       const double f = kernel.value(x_ab.norm(), h_ab) / kernel.value(c.spacing, h_ab);
       // the gradient factor rounded to float, as the lists keep it (the sum's algebra is
-      // checked here, not the factor's precision: docs/sph.md, "Neighbour lists")
+      // checked here, not the factor's precision: docs/sph.md, "Memory per pair")
       const double factor = static_cast<float>(kernel.gradient_factor(x_ab.norm(), h_ab));
       const Eigen::Vector3d grad = factor * x_ab;
       const Eigen::Matrix3d rb = Eigen::Matrix3d::Map(&c.artificial_stress[9 * b]);
