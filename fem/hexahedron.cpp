@@ -227,9 +227,19 @@ std::array<int, 4> face_nodes(int face) {
   return nodes[face];
 }
 
+namespace {
+
+/// Half the cross product of the face's diagonals: its area vector up to the orientation.
+Vector3 unoriented_face_area(const NodeVectors& x, int face) {
+  const std::array<int, 4> n = face_nodes(face);
+  return 0.5 * (x[n[3]] - x[n[0]]).cross(x[n[2]] - x[n[1]]);
+}
+
+}  // namespace
+
 Vector3 face_area_vector(const NodeVectors& x, int face) {
   const std::array<int, 4> n = face_nodes(face);
-  Vector3 area = 0.5 * (x[n[3]] - x[n[0]]).cross(x[n[2]] - x[n[1]]);
+  const Vector3 area = unoriented_face_area(x, face);
   Vector3 element_centre = Vector3::Zero(), face_centre = Vector3::Zero();
   for (int v = 0; v < kNodes; ++v) element_centre += x[v] / kNodes;
   for (int a : n) face_centre += x[a] / 4.0;
@@ -238,11 +248,8 @@ Vector3 face_area_vector(const NodeVectors& x, int face) {
 
 double characteristic_length(const NodeVectors& x, double volume) {
   double largest_area = 0;  // |face_area_vector|: its orientation does not change the norm
-  for (int face = 0; face < 6; ++face) {
-    const std::array<int, 4> n = face_nodes(face);
-    const double area = (0.5 * (x[n[3]] - x[n[0]]).cross(x[n[2]] - x[n[1]])).norm();
-    largest_area = std::max(largest_area, area);
-  }
+  for (int face = 0; face < 6; ++face)
+    largest_area = std::max(largest_area, unoriented_face_area(x, face).norm());
   return volume / largest_area;
 }
 
