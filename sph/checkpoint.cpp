@@ -72,6 +72,8 @@ void NeighbourSearch<dim>::transfer(Archive& a) {
   a.io(built_position_);
   a.io(built_smoothing_);
   a.io(sorted_);
+  a.io(selection_smoothing_);  // the last selection's h, which a restart repeats
+  a.io(kernel_smoothing_);
   if (a.is_loading()) {
     if (offset_.empty() || offset_.back() != candidates_.size()) {
       throw InputError("checkpoint: inconsistent neighbour candidate lists");
@@ -120,6 +122,8 @@ void Simulation<dim>::transfer(Archive& a) {
   a.io(external_work_);
   a.io(hourglass_work_);
   a.io(hourglass_acceleration_);
+  a.io(previous_dt_);
+  a.io(bonds_after_update_);  // the compatible energy equation's first half kick (add_pair_work)
   a.io(profile_);
   a.io(failures_);
   if (decomposition_) {  // distributed runs only: a serial checkpoint is as before
@@ -132,7 +136,21 @@ void Simulation<dim>::transfer(Archive& a) {
        (decomposition_ && (cost_.size() != p_.n_real || first_boundary_ghost() > p_.size())))) {
     throw InputError("checkpoint: inconsistent simulation state");
   }
-  if (a.is_loading()) flag_uniform_fluids();
+  if (a.is_loading()) {
+    flag_uniform_fluids();
+    // The last force evaluation's pairs and inputs, which the next step's pair work reads
+    // (add_pair_work): recomputed from the stored state, as they were.
+    select_neighbours(true);
+    if (bonds_after_update_) {
+      build_bonds();
+    } else {  // with the h of the selection, as the step built them
+      std::vector<double> h = search_.selection_kernel_smoothing();
+      std::swap(p_.smoothing_length, h);
+      build_bonds();
+      std::swap(p_.smoothing_length, h);
+    }
+    prepare_force_inputs();
+  }
 }
 
 void SnapshotWriter::transfer(Archive& a) {

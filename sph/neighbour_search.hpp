@@ -164,17 +164,22 @@ class NeighbourSearch {
   /// begin(a) + i and h_ab[i] its (h_a + h_b) / 2 (nullptr without `with_smoothing`), both in a
   /// buffer of the thread's. Neither is kept: the pair loops take the distances from the
   /// positions they read anyway, and the caller keeps what it derives (the kernel gradients).
+  /// `stored_smoothing`: with the smoothing lengths of the last selection, not p's (a restart
+  /// repeats the selection of the step before its checkpoint, whose material update has since
+  /// changed h).
   template <bool with_smoothing = true, class Done>
-  void select(const Particles<dim>& p, Done&& done) {
+  void select(const Particles<dim>& p, Done&& done, bool stored_smoothing = false) {
     const std::size_t n = p.n_real;
     // h of the active particles, -inf for removed ones: then 2 h_ab = h_a + h_b is -inf and the
     // pair fails the test support > 0, so the loop reads one array instead of two.
-    selection_smoothing_.resize(p.size());
-    kernel_smoothing_.resize(p.size());
+    if (!stored_smoothing) {
+      selection_smoothing_.resize(p.size());
+      kernel_smoothing_.resize(p.size());
 #pragma omp parallel for
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      selection_smoothing_[i] = p.active[i] ? p.search_radius(i) : -INFINITY;
-      kernel_smoothing_[i] = p.smoothing_length[i];
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        selection_smoothing_[i] = p.active[i] ? p.search_radius(i) : -INFINITY;
+        kernel_smoothing_[i] = p.smoothing_length[i];
+      }
     }
     const double* x = p.position.data()->data();
 #pragma omp parallel
@@ -206,6 +211,8 @@ class NeighbourSearch {
   const std::uint32_t* neighbour_data() const { return neighbours_.data(); }
   /// Entries of the list, selected or not (the size of per-pair arrays indexed like it).
   std::size_t slot_count() const { return neighbours_.size(); }
+  /// The smoothing lengths h of the last selection, per particle (ghosts included) [m].
+  const std::vector<double>& selection_kernel_smoothing() const { return kernel_smoothing_; }
   double skin() const { return skin_; }
   /// Wall time spent ordering the particles within their cells by id, over all builds [s].
   double sort_seconds() const { return sort_seconds_; }

@@ -56,8 +56,8 @@ struct Centre {
 namespace pair_detail {
 
 /// rate_sums with the pair form across an interface fixed at compile time (Eq. 1 costs no
-/// division per pair).
-template <int dim, bool solid, bool volume_form, bool contact>
+/// division per pair); `work`: the energy sums only, Pi_ab from in.viscosity_velocity (work_sums).
+template <int dim, bool solid, bool volume_form, bool contact, bool work>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
   RateSums<dim> s;
@@ -73,6 +73,9 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const int* material_of = in.material;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
+  const double* viscosity_velocity = work ? in.viscosity_velocity : velocity;
+  double centre_viscosity_velocity[dim];
+  for (int d = 0; d < dim; ++d) centre_viscosity_velocity[d] = viscosity_velocity[dim * a + d];
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {},
                         filled[dim * dim] = {}, own_weighted[dim * dim] = {};
   double divergence = 0, heating = 0, other_work = 0, laplacian = 0;
@@ -90,7 +93,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       x_ab[d] = centre.x[d] - position[dim * b + d];
       dv[d] = velocity[dim * b + d] - centre.v[d];
       grad[d] = gradient_factor[k] * x_ab[d];
-      v_dot_x -= dv[d] * x_ab[d];
+      v_dot_x += (centre_viscosity_velocity[d] - viscosity_velocity[dim * b + d]) * x_ab[d];
       dv_grad += dv[d] * grad[d];
     }
     const double mb = mass[b], vb = volume[b];
@@ -103,10 +106,14 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     }
     for (int i = 0; i < dim; ++i)
       for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
-    divergence += vb * dv_grad;
+    if constexpr (!work) divergence += vb * dv_grad;
     if constexpr (solid) {
-      const double same = material_of[b] == material ? vb : 0.0;  // V_b or 0, no branch
       const double own_weight = material_of[b] == material ? weight : 0.0;
+      for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j) own_weighted[i * dim + j] += own_weight * dv[i] * grad[j];
+    }
+    if constexpr (solid && !work) {
+      const double same = material_of[b] == material ? vb : 0.0;  // V_b or 0, no branch
       other_material += material_of[b] == material ? 0.0 : 1.0;
       laplacian += same * (centre.rho - density[b]) * gradient_factor[k];
       for (int i = 0; i < dim; ++i)
@@ -114,7 +121,6 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
           velocity_sum[i * dim + j] += dv[i] * (same * grad[j]);
           moment[i * dim + j] -= x_ab[i] * (same * grad[j]);
           filled[i * dim + j] -= x_ab[i] * (vb * grad[j]);
-          own_weighted[i * dim + j] += own_weight * dv[i] * grad[j];
         }
     }
     const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
@@ -220,16 +226,32 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
 
 }  // namespace pair_detail
 
+namespace pair_detail {
+
+/// rate_sums of the case's interface form, all sums or (`work`) the energy sums.
+template <int dim, bool solid, bool work>
+RateSums<dim> rate_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                std::size_t end) {
+  if (in.interface_pressure_contact) {
+    return in.interface_volume_form ? rate_sums<dim, solid, true, true, work>(in, a, begin, end)
+                                    : rate_sums<dim, solid, false, true, work>(in, a, begin, end);
+  }
+  return in.interface_volume_form ? rate_sums<dim, solid, true, false, work>(in, a, begin, end)
+                                  : rate_sums<dim, solid, false, false, work>(in, a, begin, end);
+}
+
+}  // namespace pair_detail
+
 template <int dim, bool solid>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
-  using pair_detail::rate_sums;
-  if (in.interface_pressure_contact) {
-    return in.interface_volume_form ? rate_sums<dim, solid, true, true>(in, a, begin, end)
-                                    : rate_sums<dim, solid, false, true>(in, a, begin, end);
-  }
-  return in.interface_volume_form ? rate_sums<dim, solid, true, false>(in, a, begin, end)
-                                  : rate_sums<dim, solid, false, false>(in, a, begin, end);
+  return pair_detail::rate_sums_of_form<dim, solid, false>(in, a, begin, end);
+}
+
+template <int dim, bool solid>
+RateSums<dim> work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                        std::size_t end) {
+  return pair_detail::rate_sums_of_form<dim, solid, true>(in, a, begin, end);
 }
 
 namespace pair_detail {
@@ -427,6 +449,10 @@ ForceSums<dim> artificial_stress_acceleration(const PairInputs<dim>& in, std::si
   template RateSums<dim> rate_sums<dim, true>(const PairInputs<dim>&, std::size_t, std::size_t,    \
                                               std::size_t);                                        \
   template RateSums<dim> rate_sums<dim, false>(const PairInputs<dim>&, std::size_t, std::size_t,   \
+                                               std::size_t);                                       \
+  template RateSums<dim> work_sums<dim, true>(const PairInputs<dim>&, std::size_t, std::size_t,    \
+                                              std::size_t);                                        \
+  template RateSums<dim> work_sums<dim, false>(const PairInputs<dim>&, std::size_t, std::size_t,   \
                                                std::size_t);                                       \
   template ForceSums<dim> force_sums<dim>(const PairInputs<dim>&, std::size_t, std::size_t,        \
                                           std::size_t);                                            \

@@ -56,6 +56,10 @@ struct PairInputs {
   /// pair of one material reads in the momentum equation with the `momentum correction`
   /// (nullptr: off, Eq. 1's sigma / rho^2 for every pair)
   const double* corrected_stress_over_rho2 = nullptr;
+  /// The velocities the viscosity's approach rate mu_ab reads in work_sums (those of the force
+  /// evaluation whose work is summed; `velocity` then holds the work velocity), dim per particle
+  /// [m/s]; unused elsewhere
+  const double* viscosity_velocity = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
   /// (dW/dr)/r at h_ab per entry [1/m^(dim+2)], in float (docs/sph.md, "Memory per pair")
   const float* gradient_factor;
@@ -101,6 +105,15 @@ struct ForceSums {
 /// fluid's update needs only the divergence).
 template <int dim, bool solid>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                        std::size_t end);
+
+/// The energy sums of rate_sums (weighted, own_weighted for a solid, other_work, viscous_heating)
+/// with the work velocity `in.velocity` and Pi_ab from `in.viscosity_velocity`: the work the
+/// pair forces of one evaluation do on particle a over a time in which the particles move by
+/// `velocity` times that time (docs/sph.md, "The compatible energy equation"). The other
+/// members are not set.
+template <int dim, bool solid>
+RateSums<dim> work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end);
 
 /// Sums of the forces loop over the neighbours [begin, end) of particle a.

@@ -195,13 +195,31 @@ void Simulation<dim>::step(double dt) {
   hourglass_work_ += hourglass_work(0.5 * dt);
   const std::size_t n = p_.n_real;
   long active = 0;
+  const bool compatible = settings_.compatible_energy;
+  if (compatible) {
+    work_velocity_.resize(p_.size());
+    viscosity_velocity_.resize(p_.size());
+  }
+  const double previous = previous_dt_, mean_dt = 0.5 * (previous_dt_ + dt);
 #pragma omp parallel for reduction(+ : active)
   for (std::size_t a = 0; a < n; ++a) {
     active += p_.active[a] != 0;
-    if (!p_.active[a] || p_.fixed[a]) continue;
-    p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 1. kick
-    p_.position[a] += dt * p_.velocity[a];            // 2. drift
+    const Vec<dim> start = p_.velocity[a];
+    const bool moves = p_.active[a] && !p_.fixed[a];
+    if (moves) p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 1. kick
+    if (compatible) {  // the last forces acted from v^{n-1/2} over v^n to v^{n+1/2}
+      const Vec<dim> half = moves ? Vec<dim>(start - 0.5 * previous * p_.acceleration[a]) : start;
+      viscosity_velocity_[a] = half;
+      work_velocity_[a] =
+          (0.25 * previous * (half + start) + 0.25 * dt * (start + p_.velocity[a])) / mean_dt;
+    }
   }
+  if (compatible) add_pair_work(dt);
+#pragma omp parallel for
+  for (std::size_t a = 0; a < n; ++a) {
+    if (p_.active[a] && !p_.fixed[a]) p_.position[a] += dt * p_.velocity[a];  // 2. drift
+  }
+  previous_dt_ = dt;
   profile_.particle_steps += static_cast<double>(active);
   wrap_and_remove_escaped();
   time_ += dt;
@@ -237,6 +255,7 @@ void Simulation<dim>::step(double dt) {
     bool failed = failures_.size() != failures_before;
     if (decomposition_) failed = decomposition_->ranks().any(failed);
     if (failed) build_bonds();
+    bonds_after_update_ = failed;
   }
   compute_forces();  // 7.
   apply_loads();
@@ -338,13 +357,16 @@ void Simulation<dim>::flag_uniform_fluids() {
 }
 
 template <int dim>
-void Simulation<dim>::select_neighbours() {
+void Simulation<dim>::select_neighbours(bool stored_smoothing) {
   resize_discarding(pair_gradient_, search_.slot_count());  // rewritten below
   // The kernel gradient factor of each pair from the selection's r^2 and h_ab.
   float* factor = pair_gradient_.data();
-  search_.select(p_, [&](std::size_t first, std::size_t end, const double* r2, const double* h) {
-    kernel_.gradient_factors(end - first, r2, h, factor + first);
-  });
+  search_.select(
+      p_,
+      [&](std::size_t first, std::size_t end, const double* r2, const double* h) {
+        kernel_.gradient_factors(end - first, r2, h, factor + first);
+      },
+      stored_smoothing);
 }
 
 template <int dim>
@@ -587,12 +609,81 @@ void Simulation<dim>::correct_momentum(std::size_t a, const RateSums<dim>& s) {
   const Tensor3 correction =
       momentum_correction<dim>(Block(Eigen::Map<const Block>(&s.filled_moment[0][0])));
   p_.kernel_correction[a] = correction;
+  stress_power_[a] += momentum_correction_power(a, s);
+}
+
+template <int dim>
+Tensor3 Simulation<dim>::momentum_correction_power(std::size_t a, const RateSums<dim>& s) const {
   // The energy equation of the corrected momentum equation (total energy conserved): the own
   // material's share of the stress power read with L, sum m_b (v_b - v_a) (x) L^T grad W.
+  using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
   const Block own = Eigen::Map<const Block>(&s.own_weighted[0][0]);
   const double rho = p_.density[a];
-  stress_power_[a].template topLeftCorner<dim, dim>() +=
-      (own * correction.template topLeftCorner<dim, dim>() - own) / (rho * rho);
+  Tensor3 power = Tensor3::Zero();
+  power.template topLeftCorner<dim, dim>() =
+      (own * p_.kernel_correction[a].template topLeftCorner<dim, dim>() - own) / (rho * rho);
+  return power;
+}
+
+template <int dim>
+double Simulation<dim>::pair_energy_rate(std::size_t a, const Tensor3& sigma, const Tensor3& power,
+                                         double heating, double other_work) const {
+  const double interface =
+      settings_.interface_pressure_contact ? -contact_pressure(p_.stress[a]) * other_work : 0.0;
+  return contract(sigma, power) + heating + interface;
+}
+
+template <int dim>
+void Simulation<dim>::add_pair_work(double dt) {
+  // The forces of the last evaluation (x^n, sigma^n, rho^n, c^n, Pi from v^{n-1/2}) act over the
+  // previous step's second half kick and this step's first. Over those the particles move, on
+  // average, at work_velocity_ (v^{n-1/2} + v^n over the first, v^n + v^{n+1/2} over the
+  // second, halved and weighted with the half steps): each pair's force times the difference
+  // of its ends' work velocities, summed as Eq. 1's energy equation shares it, is the kinetic
+  // energy those forces gave, which the internal energy loses (docs/sph.md, "The compatible
+  // energy equation").
+  const double mean_dt = 0.5 * (previous_dt_ + dt);
+  for (std::size_t g = p_.n_real; g < p_.size(); ++g) {  // ghosts: v^{n-1/2} of the last refresh
+    viscosity_velocity_[g] = p_.velocity[g];
+  }
+  std::swap(p_.velocity, work_velocity_);
+  refresh_ghosts(GhostUpdate::kinematics);  // the ghosts' work velocities
+  PairInputs<dim> in = pair_inputs();
+  in.viscosity_velocity = viscosity_velocity_.data()->data();
+  const PairInputs<dim> others = bonds_.others(in);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t a = 0; a < p_.n_real; ++a) {
+    if (p_.active[a]) p_.specific_energy[a] += mean_dt * pair_work_rate(in, others, a);
+  }
+  std::swap(p_.velocity, work_velocity_);  // (the ghosts' are refreshed after the drift)
+}
+
+template <int dim>
+double Simulation<dim>::pair_work_rate(const PairInputs<dim>& in, const PairInputs<dim>& others,
+                                       std::size_t a) const {
+  // The terms of compute_forces: the bonds' and the other pairs' for a bonded particle (with
+  // its contact stress), Eq. 1's pairs (momentum correction, artificial stress) for the others.
+  const bool bonded = p_.bonded[a] != 0;
+  const PairInputs<dim>& pairs = bonded ? others : in;
+  const std::size_t begin = bonded ? bonds_.others_begin(a) : search_.begin(a);
+  const std::size_t end = bonded ? bonds_.others_end(a) : search_.end(a);
+  const bool corrected = in.corrected_stress_over_rho2 != nullptr && !uniform_fluid_[a] &&
+                         materials_[p_.material[a]]->hardening() != nullptr;
+  const RateSums<dim> s = corrected ? work_sums<dim, true>(pairs, a, begin, end)
+                                    : work_sums<dim, false>(pairs, a, begin, end);
+  using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
+  const double rho = p_.density[a];
+  Tensor3 power = Tensor3::Zero();
+  power.template topLeftCorner<dim, dim>() =
+      Eigen::Map<const Block>(&s.weighted[0][0]) / (rho * rho);
+  if (corrected) power += momentum_correction_power(a, s);
+  double heating = s.viscous_heating;
+  if (has_artificial_stress_[a] != 0 || s.artificial_stress_neighbours > 0) {
+    heating += artificial_stress_heating<dim>(pairs, a, begin, end);
+  }
+  const Tensor3 sigma = bonded ? contact_stress(a) : p_.stress[a];
+  const double rate = pair_energy_rate(a, sigma, power, heating, s.other_work / (rho * rho));
+  return bonded ? rate + bond_work(in, p_, bonds_, a) : rate;
 }
 
 template <int dim>
@@ -675,7 +766,10 @@ void Simulation<dim>::update_materials(double dt) {
       } else {  // rho' / rho constant over the step, integrated exactly: rho stays positive.
         p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
       }
-      p_.specific_energy[a] += dt * p_.energy_rate[a];
+      // The compatible energy equation has added the work up to this step's first half kick;
+      // the EOS reads it with the second half's predicted from the rates (sigma^n).
+      const double committed_energy = p_.specific_energy[a];
+      if (!settings_.compatible_energy) p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {
         // clamped about the h of the particle's own spacing at rest, (m / rho0)^(1/dim): a
         // charge laid out coarser than the steel keeps its own range
@@ -691,7 +785,9 @@ void Simulation<dim>::update_materials(double dt) {
       step.spin = 0.5 * (L - L.transpose());
       step.dt = dt;
       step.density = p_.density[a];
-      step.specific_internal_energy = p_.specific_energy[a];
+      step.specific_internal_energy = settings_.compatible_energy
+                                          ? committed_energy + 0.5 * dt * p_.energy_rate[a]
+                                          : p_.specific_energy[a];
       step.time = time_;
       const Material& material = *materials_[p_.material[a]];
       const bool was_failed = p_.history[a].failed;
@@ -711,9 +807,12 @@ void Simulation<dim>::update_materials(double dt) {
       // The forces of the second half kick use sigma^{n+1} / rho^{n+1}^2 (Eq. 1), the rates
       // sigma^n / rho^n^2; the bonds' forces do not divide by rho.
       const double ratio = p_.bonded[a] ? 1.0 : old_density / p_.density[a];
-      p_.specific_energy[a] +=
-          0.5 * dt * contract(ratio * ratio * p_.stress[a] - old_stress, stress_power_[a]);
-      if (settings_.interface_pressure_contact) {  // the same for the interface's pressure
+      if (!settings_.compatible_energy) {
+        p_.specific_energy[a] +=
+            0.5 * dt * contract(ratio * ratio * p_.stress[a] - old_stress, stress_power_[a]);
+      }
+      if (!settings_.compatible_energy &&
+          settings_.interface_pressure_contact) {  // the same for the interface's pressure
         const double change =
             ratio * ratio * contact_pressure(p_.stress[a]) - contact_pressure(old_stress);
         p_.specific_energy[a] -= 0.5 * dt * change * other_power_[a];
@@ -779,6 +878,29 @@ void Simulation<dim>::record_failure(std::size_t a, const StressUpdate& u) {
 template <int dim>
 void Simulation<dim>::compute_forces() {
   const std::size_t n = p_.n_real;
+  prepare_force_inputs();
+  const PairInputs<dim> in = pair_inputs();
+  const PairInputs<dim> others = bonds_.others(in);
+  if (has_bonds_) hourglass_acceleration_.assign(n, Vec<dim>::Zero());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!p_.active[a]) continue;
+    if (p_.bonded[a]) {  // Eq. 1 over the other pairs, the bonds' terms
+      const BondAccelerations<dim> bonds =
+          bond_accelerations(in, p_, bonds_, a, numerics_[p_.material[a]].hourglass_control);
+      hourglass_acceleration_[a] = bonds.hourglass;
+      p_.acceleration[a] =
+          pair_acceleration(others, a, bonds_.others_begin(a), bonds_.others_end(a), false) +
+          bonds.stress + bonds.hourglass;
+      continue;
+    }
+    p_.acceleration[a] =
+        pair_acceleration(in, a, search_.begin(a), search_.end(a), uniform_fluid_[a] != 0);
+  }
+}
+
+template <int dim>
+void Simulation<dim>::prepare_force_inputs() {
   // sigma_b / rho_b^2 once per particle (ghosts included) instead of once per pair.
   stress_over_rho2_.resize(p_.size());
   pressure_over_rho2_.resize(p_.size());
@@ -804,24 +926,7 @@ void Simulation<dim>::compute_forces() {
   }
   flag_artificial_stress();
   refresh_viscosity_coefficients();
-  const PairInputs<dim> in = pair_inputs();
-  const PairInputs<dim> others = bonds_.others(in);
-  if (has_bonds_) hourglass_acceleration_.assign(n, Vec<dim>::Zero());
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!p_.active[a]) continue;
-    if (p_.bonded[a]) {  // Eq. 1 over the other pairs, the bonds' terms
-      const BondAccelerations<dim> bonds =
-          bond_accelerations(in, p_, bonds_, a, numerics_[p_.material[a]].hourglass_control);
-      hourglass_acceleration_[a] = bonds.hourglass;
-      p_.acceleration[a] =
-          pair_acceleration(others, a, bonds_.others_begin(a), bonds_.others_end(a), false) +
-          bonds.stress + bonds.hourglass;
-      continue;
-    }
-    p_.acceleration[a] =
-        pair_acceleration(in, a, search_.begin(a), search_.end(a), uniform_fluid_[a] != 0);
-  }
+  volume_.resize(p_.size());  // (read, not used, by the pair work's sums before the first rates)
 }
 
 template <int dim>
@@ -959,6 +1064,18 @@ EnergyBalance Simulation<dim>::energy() const {
     if (!p_.active[a]) continue;
     e.kinetic += 0.5 * p_.mass[a] * p_.velocity[a].squaredNorm();
     e.internal += p_.mass[a] * p_.specific_energy[a];
+  }
+  if (settings_.compatible_energy) {
+    // The last half kick's pair work, which add_pair_work adds to e at the next step: the
+    // forces' share of the acceleration times the mean velocity over that kick.
+    const double half_dt = 0.5 * previous_dt_;
+    for (std::size_t a = 0; a < p_.n_real; ++a) {
+      if (!p_.active[a] || p_.fixed[a]) continue;
+      Vec<dim> pair = p_.acceleration[a] - load_acceleration(a);
+      if (hourglass_acceleration_.size() == p_.n_real) pair -= hourglass_acceleration_[a];
+      const Vec<dim> mean_velocity = p_.velocity[a] - 0.5 * half_dt * p_.acceleration[a];
+      e.internal -= half_dt * p_.mass[a] * pair.dot(mean_velocity);
+    }
   }
   e.removed = removed_energy_;
   e.external_work = external_work_;

@@ -173,6 +173,11 @@ struct SimulationSettings {
   /// Pairs of two materials exchange only pressure, -max(p, 0) I on each side, not the
   /// strength material's full stress (docs/sph.md, "The gas").
   bool interface_pressure_contact = false;
+  /// The specific internal energy from the work the pair forces actually did in the kicks (the
+  /// compatible energy equation: total energy conserved to round-off, docs/sph.md "The
+  /// compatible energy equation"), or from Eq. 1's energy rate with the trapezoidal rule (its
+  /// error first order in dt, 1 % in the 1:1 ring at CFL 0.3).
+  bool compatible_energy = true;
 };
 
 /// h / (m / rho)^(1/dim) of a material's particles: its own factor, or the case's.
@@ -305,7 +310,7 @@ class Simulation {
   /// rebuild).
   void flag_uniform_fluids();
   /// Neighbours at the current positions, and their kernel gradients (pair_gradient_).
-  void select_neighbours();
+  void select_neighbours(bool stored_smoothing = false);
   /// Ghosts of the particles within the largest support (plus 2 skin) of a boundary.
   void make_ghosts(double skin);
   /// Appends the image x_g = map x_a + offset of particle a (itself real or a ghost).
@@ -330,6 +335,9 @@ class Simulation {
   void bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others, std::size_t a);
   void update_materials(double dt);
   void compute_forces();
+  /// The per-particle inputs of the forces loop (sigma / rho^2 and its variants, the
+  /// artificial-stress flags, the viscosity coefficients), which the pair work reads too.
+  void prepare_force_inputs();
   /// Eq. 1's momentum rate of particle a from the neighbours [begin, end) of `in`'s list:
   /// S_a sum_b m_b grad W + sum_b m_b (S_b - Pi_ab I) grad W, plus the artificial stress
   /// (`uniform_fluid`: the bulk products' shorter sums). The forces loop and pair_forces.
@@ -391,6 +399,25 @@ class Simulation {
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise
   double interface_power(std::size_t a, double other_power);
+  /// The compatible energy equation (settings_.compatible_energy), after the first half kick of
+  /// a step: each particle's share of the work the last forces did over the two half kicks that
+  /// applied them (the previous step's second, this step's first), added to its energy. The
+  /// kick loop has set work_velocity_ (the particles' mean velocity over those two half kicks)
+  /// and viscosity_velocity_ (the velocities the forces' viscosity read).
+  void add_pair_work(double dt);
+  /// The specific work rate of the pair forces of the last force evaluation on particle a when
+  /// the particles move at `in.velocity` [W/kg] (add_pair_work).
+  double pair_work_rate(const PairInputs<dim>& in, const PairInputs<dim>& others,
+                        std::size_t a) const;
+  /// The stress power's extra part of a particle under the momentum correction: its own
+  /// material's pairs read grad W as L^T grad W (L its kernel_correction), (own L - own) / rho^2
+  /// with own = RateSums::own_weighted.
+  Tensor3 momentum_correction_power(std::size_t a, const RateSums<dim>& s) const;
+  /// Eq. 1's energy rate of particle a from its rates loop's sums with the stress sigma (the
+  /// particle's own, or its contact stress over the bonds' other pairs): sigma : power +
+  /// heating, and the interface pressure's share over `other_work`.
+  double pair_energy_rate(std::size_t a, const Tensor3& sigma, const Tensor3& power,
+                          double heating, double other_work) const;
   /// sum_b m_b (v_b - v_a) (x) grad_a W_ab / rho_a^2 per real particle (rates loop): the energy
   /// rate is sigma : this; kept to correct e with the end-of-step stress.
   std::vector<Tensor3> stress_power_;
@@ -431,6 +458,14 @@ class Simulation {
   /// Per real particle, from the forces loop; kept to the next step's first half kick (its work)
   std::vector<Vec<dim>> hourglass_acceleration_;
   double hourglass_work_ = 0;  ///< [J] EnergyBalance::hourglass_work
+  /// The compatible energy equation's (settings_.compatible_energy): the last step's dt [s],
+  /// and per particle (ghosts included) the work velocity and the velocity the last forces'
+  /// viscosity read (add_pair_work) [m/s]
+  double previous_dt_ = 0;
+  /// The bonds were rebuilt after the last material update (a particle failed in it), with its
+  /// h; else they are those of the last selection (a restart rebuilds them as they were)
+  bool bonds_after_update_ = false;
+  std::vector<Vec<dim>> work_velocity_, viscosity_velocity_;
 };
 
 }  // namespace ringfrag::sph

@@ -166,6 +166,20 @@ BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
 }
 
 template <int dim>
+double bond_work(const PairInputs<dim>& in, const Particles<dim>& p, const BondNetwork<dim>& bonds,
+                 std::size_t a) {
+  using Matrix = Eigen::Matrix<double, dim, dim>;
+  Matrix motion = Matrix::Zero();
+  for (std::size_t k = bonds.bonds_begin(a); k < bonds.bonds_end(a); ++k) {
+    const Bond<dim>& bond = bonds.bond(k);
+    motion += p.reference_volume[bond.other] *
+              difference<dim>(in.velocity, a, bond.other) * bond.gradient.transpose();
+  }
+  const double inverse_reference_density = p.reference_volume[a] / p.mass[a];
+  return block<dim>(p.bond_stress[a]).cwiseProduct(motion).sum() * inverse_reference_density;
+}
+
+template <int dim>
 BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Particles<dim>& p,
                                           const BondNetwork<dim>& bonds, std::size_t a,
                                           double hourglass_coefficient) {
@@ -227,6 +241,8 @@ double bond_search_radius(double longest_bond) { return 0.5 * kReachMargin * lon
   template class BondNetwork<dim>;                                                         \
   template BondRates bond_rates(const PairInputs<dim>&, const Particles<dim>&,             \
                                 const BondNetwork<dim>&, std::size_t);                     \
+  template double bond_work(const PairInputs<dim>&, const Particles<dim>&,                 \
+                            const BondNetwork<dim>&, std::size_t);                         \
   template BondAccelerations<dim> bond_accelerations(                                      \
       const PairInputs<dim>&, const Particles<dim>&, const BondNetwork<dim>&, std::size_t, \
       double);

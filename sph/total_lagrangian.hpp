@@ -123,6 +123,14 @@ template <int dim>
 BondRates bond_rates(const PairInputs<dim>& in, const Particles<dim>& p,
                      const BondNetwork<dim>& bonds, std::size_t a);
 
+/// The specific work [J/kg per s of `in.velocity`] the bond forces (not the hourglass
+/// control) do on bonded particle a when the particles move at `in.velocity`: its share P K^-T :
+/// sum_b V0_b (v_b - v_a) (x) g_ab / rho0 of their power, the one bond_accelerations' forces
+/// deliver (docs/sph.md, "The compatible energy equation").
+template <int dim>
+double bond_work(const PairInputs<dim>& in, const Particles<dim>& p, const BondNetwork<dim>& bonds,
+                 std::size_t a);
+
 /// The bonds' accelerations of bonded particle a; `hourglass_coefficient` is alpha.
 template <int dim>
 BondAccelerations<dim> bond_accelerations(const PairInputs<dim>& in, const Particles<dim>& p,

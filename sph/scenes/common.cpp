@@ -171,6 +171,11 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
   const std::string traction = parameters.get_string("interface traction", "full stress");
   s.interface_pressure_contact =
       select_by_name("interface traction", traction, {"full stress", "pressure"}) == 1;
+  // compatible (total energy conserved) | trapezoidal (Eq. 1's rate): docs/sph.md, "The
+  // compatible energy equation"
+  const std::string energy = parameters.get_string("energy equation", "compatible");
+  s.compatible_energy =
+      select_by_name("energy equation", energy, {"compatible", "trapezoidal"}) == 0;
   return s;
 }
 
