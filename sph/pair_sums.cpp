@@ -78,12 +78,12 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   for (int d = 0; d < dim; ++d) centre_viscosity_velocity[d] = viscosity_velocity[dim * a + d];
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {},
                         filled[dim * dim] = {}, own_weighted[dim * dim] = {};
-  double divergence = 0, heating = 0, other_work = 0, laplacian = 0;
+  double divergence = 0, heating = 0, other_work = 0, laplacian = 0, weighted_trace = 0;
   double max_mu = 0;
   double flagged = 0, other_material = 0;
 #pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
                                filled[:dim * dim], own_weighted[:dim * dim], divergence, heating, \
-                               other_work, flagged, other_material, laplacian)                    \
+                               other_work, flagged, other_material, laplacian, weighted_trace)    \
     reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
@@ -104,8 +104,12 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       other_work += other * dv_grad;
       weight -= other;
     }
-    for (int i = 0; i < dim; ++i)
-      for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
+    if constexpr (solid) {
+      for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
+    } else {  // a fluid's stress is -p I: the trace is all its stress power reads
+      weighted_trace += weight * dv_grad;
+    }
     if constexpr (!work) divergence += vb * dv_grad;
     if constexpr (solid) {
       const double own_weight = material_of[b] == material ? weight : 0.0;
@@ -131,6 +135,9 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     heating -= 0.5 * mb * pi_ab * dv_grad;
     max_mu = std::max(max_mu, -mu);  // mu <= 0
     flagged += flag[b];
+  }
+  if constexpr (!solid) {  // isotropic with the trace, as uniform_fluid_rate_sums
+    for (int i = 0; i < dim; ++i) weighted[i * dim + i] = weighted_trace / dim;
   }
   for (int i = 0; i < dim; ++i)
     for (int j = 0; j < dim; ++j) {
@@ -282,19 +289,25 @@ ForceSums<dim> corrected_force_sums(const PairInputs<dim>& in, std::size_t a, st
   return pair_detail::force_sums_of_form<dim, true>(in, a, begin, end);
 }
 
-template <int dim>
-RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
-                                      std::size_t end) {
+namespace pair_detail {
+
+/// uniform_fluid_rate_sums, or (`work`) its energy sums with Pi_ab from in.viscosity_velocity.
+template <int dim, bool work>
+RateSums<dim> uniform_fluid_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                 std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
-  const double mb = centre.mass;  // every neighbour's mass
-  const double *position = in.position, *velocity = in.velocity, *density = in.density,
-               *smoothing = in.smoothing_length, *sound_speed = in.sound_speed, *volume = in.volume;
+  const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
+               *density = in.density, *smoothing = in.smoothing_length,
+               *sound_speed = in.sound_speed, *volume = in.volume;
   const float* gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
+  const double* viscosity_velocity = work ? in.viscosity_velocity : velocity;
+  double centre_viscosity_velocity[dim];
+  for (int d = 0; d < dim; ++d) centre_viscosity_velocity[d] = viscosity_velocity[dim * a + d];
   // A fluid's stress is -p I, so its stress power needs only the trace of `weighted`: one
   // sum instead of dim^2 (the accumulators no longer spill out of the registers).
-  double work = 0, divergence = 0, heating = 0, max_mu = 0;
-#pragma omp simd reduction(+ : work, divergence, heating) reduction(max : max_mu)
+  double power = 0, divergence = 0, heating = 0, max_mu = 0;
+#pragma omp simd reduction(+ : power, divergence, heating) reduction(max : max_mu)
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t b = neighbour[k];
     double x_ab[dim], dv[dim], grad[dim];
@@ -303,11 +316,12 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
       x_ab[d] = centre.x[d] - position[dim * b + d];
       dv[d] = velocity[dim * b + d] - centre.v[d];
       grad[d] = gradient_factor[k] * x_ab[d];
-      v_dot_x -= dv[d] * x_ab[d];
+      v_dot_x += (centre_viscosity_velocity[d] - viscosity_velocity[dim * b + d]) * x_ab[d];
       dv_grad += dv[d] * grad[d];
     }
-    work += dv_grad;
-    divergence += volume[b] * dv_grad;
+    const double mb = mass[b];
+    power += mb * dv_grad;
+    if constexpr (!work) divergence += volume[b] * dv_grad;
     const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
                                                  0.5 * (centre.h + smoothing[b]));
     const double pi_ab =
@@ -317,21 +331,34 @@ RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, 
     max_mu = std::max(max_mu, -mu);  // mu <= 0
   }
   RateSums<dim> s;  // weighted: isotropic with the trace m_b sum (v_b - v_a) . grad W
-  for (int i = 0; i < dim; ++i) s.weighted[i][i] = mb * work / dim;
+  for (int i = 0; i < dim; ++i) s.weighted[i][i] = power / dim;
   s.divergence = divergence;
   s.viscous_heating = heating;
   s.max_mu = max_mu;
   return s;
 }
 
+}  // namespace pair_detail
+
+template <int dim>
+RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                      std::size_t end) {
+  return pair_detail::uniform_fluid_sums<dim, false>(in, a, begin, end);
+}
+
+template <int dim>
+RateSums<dim> uniform_fluid_work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                      std::size_t end) {
+  return pair_detail::uniform_fluid_sums<dim, true>(in, a, begin, end);
+}
+
 template <int dim>
 ForceSums<dim> uniform_fluid_force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                         std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
-  const double mb = centre.mass;  // every neighbour's mass
-  const double *position = in.position, *velocity = in.velocity, *density = in.density,
-               *smoothing = in.smoothing_length, *sound_speed = in.sound_speed,
-               *pressure_over_rho2 = in.pressure_over_rho2;
+  const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
+               *density = in.density, *smoothing = in.smoothing_length,
+               *sound_speed = in.sound_speed, *pressure_over_rho2 = in.pressure_over_rho2;
   const float* gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
   double mass_gradient[dim] = {}, acceleration[dim] = {};
@@ -349,7 +376,7 @@ ForceSums<dim> uniform_fluid_force_sums(const PairInputs<dim>& in, std::size_t a
     const double pi_ab =
         pair_detail::viscosity(mu, centre.alpha, centre.beta, 0.5 * (centre.c + sound_speed[b]),
                                0.5 * (centre.rho + density[b]));
-    const double weight = mb * gradient_factor[k];  // m_b grad_a W_ab = weight x_ab
+    const double weight = mass[b] * gradient_factor[k];  // m_b grad_a W_ab = weight x_ab
     const double pair = weight * (-pressure_over_rho2[b] - pi_ab);
     for (int d = 0; d < dim; ++d) {
       acceleration[d] += pair * x_ab[d];
@@ -459,6 +486,8 @@ ForceSums<dim> artificial_stress_acceleration(const PairInputs<dim>& in, std::si
   template ForceSums<dim> corrected_force_sums<dim>(const PairInputs<dim>&, std::size_t,           \
                                                     std::size_t, std::size_t);                     \
   template RateSums<dim> uniform_fluid_rate_sums<dim>(const PairInputs<dim>&, std::size_t,         \
+                                                      std::size_t, std::size_t);                   \
+  template RateSums<dim> uniform_fluid_work_sums<dim>(const PairInputs<dim>&, std::size_t,         \
                                                       std::size_t, std::size_t);                   \
   template ForceSums<dim> uniform_fluid_force_sums<dim>(const PairInputs<dim>&, std::size_t,       \
                                                         std::size_t, std::size_t);                 \

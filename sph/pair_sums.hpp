@@ -68,7 +68,9 @@ struct PairInputs {
 /// The rates loop of particle a: sums that give L, d rho/dt and de/dt.
 template <int dim>
 struct RateSums {
-  double weighted[dim][dim] = {};  ///< sum m_b (v_b - v_a)_i grad_j W (energy, Eq. 1)
+  /// sum m_b (v_b - v_a)_i grad_j W (energy, Eq. 1); of a fluid (no strength: sigma = -p I)
+  /// only the trace, as trace / dim on the diagonal
+  double weighted[dim][dim] = {};
   /// the same material's share of `weighted` (solids only: the momentum correction's energy)
   double own_weighted[dim][dim] = {};
   double velocity_sum[dim][dim] = {};  ///< sum V_b (v_b - v_a)_i grad_j W, same material
@@ -129,12 +131,16 @@ template <int dim>
 ForceSums<dim> corrected_force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                     std::size_t end);
 
-/// The same sums for a fluid particle all of whose neighbours are of its own material and mass
-/// and carry no artificial stress (the bulk of the explosive products): alpha, beta and m_b are
-/// the particle's own, the stress is -p I, and there is nothing to count. Fewer gathered values
-/// per neighbour (10 instead of 15-21) is what makes these faster.
+/// The same sums for a fluid particle all of whose neighbours are of its own material and carry
+/// no artificial stress (the bulk of the explosive products): alpha and beta are the particle's
+/// own, the stress is -p I, and there is nothing to count. Fewer gathered values per neighbour
+/// (11 instead of 15-21) is what makes these faster.
 template <int dim>
 RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                      std::size_t end);
+/// work_sums for such a particle.
+template <int dim>
+RateSums<dim> uniform_fluid_work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                       std::size_t end);
 template <int dim>
 ForceSums<dim> uniform_fluid_force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,

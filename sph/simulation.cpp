@@ -214,7 +214,13 @@ void Simulation<dim>::step(double dt) {
           (0.25 * previous * (half + start) + 0.25 * dt * (start + p_.velocity[a])) / mean_dt;
     }
   }
-  if (compatible) add_pair_work(dt);
+  if (compatible) {
+    profile_.other += seconds_since(start);
+    start = Clock::now();
+    add_pair_work(dt);
+    profile_.pair_loops += seconds_since(start);
+    start = Clock::now();
+  }
 #pragma omp parallel for
   for (std::size_t a = 0; a < n; ++a) {
     if (p_.active[a] && !p_.fixed[a]) p_.position[a] += dt * p_.velocity[a];  // 2. drift
@@ -350,7 +356,7 @@ void Simulation<dim>::flag_uniform_fluids() {
     bool uniform = true;
     for (std::size_t c = search_.candidates_begin(a); c < search_.candidates_end(a); ++c) {
       const std::size_t b = search_.candidate(c);
-      uniform = uniform && p_.material[b] == material && p_.mass[b] == p_.mass[a];
+      uniform = uniform && p_.material[b] == material;
     }
     uniform_fluid_[a] = uniform;
   }
@@ -667,10 +673,11 @@ double Simulation<dim>::pair_work_rate(const PairInputs<dim>& in, const PairInpu
   const PairInputs<dim>& pairs = bonded ? others : in;
   const std::size_t begin = bonded ? bonds_.others_begin(a) : search_.begin(a);
   const std::size_t end = bonded ? bonds_.others_end(a) : search_.end(a);
-  const bool corrected = in.corrected_stress_over_rho2 != nullptr && !uniform_fluid_[a] &&
-                         materials_[p_.material[a]]->hardening() != nullptr;
-  const RateSums<dim> s = corrected ? work_sums<dim, true>(pairs, a, begin, end)
-                                    : work_sums<dim, false>(pairs, a, begin, end);
+  const bool strength = materials_[p_.material[a]]->hardening() != nullptr;
+  const bool corrected = in.corrected_stress_over_rho2 != nullptr && !uniform_fluid_[a] && strength;
+  const RateSums<dim> s = uniform_fluid_[a] ? uniform_fluid_work_sums<dim>(pairs, a, begin, end)
+                          : strength        ? work_sums<dim, true>(pairs, a, begin, end)
+                                            : work_sums<dim, false>(pairs, a, begin, end);
   using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
   const double rho = p_.density[a];
   Tensor3 power = Tensor3::Zero();

@@ -416,8 +416,8 @@ class Simulation {
   /// Eq. 1's energy rate of particle a from its rates loop's sums with the stress sigma (the
   /// particle's own, or its contact stress over the bonds' other pairs): sigma : power +
   /// heating, and the interface pressure's share over `other_work`.
-  double pair_energy_rate(std::size_t a, const Tensor3& sigma, const Tensor3& power,
-                          double heating, double other_work) const;
+  double pair_energy_rate(std::size_t a, const Tensor3& sigma, const Tensor3& power, double heating,
+                          double other_work) const;
   /// sum_b m_b (v_b - v_a) (x) grad_a W_ab / rho_a^2 per real particle (rates loop): the energy
   /// rate is sigma : this; kept to correct e with the end-of-step stress.
   std::vector<Tensor3> stress_power_;
@@ -434,7 +434,7 @@ class Simulation {
   std::vector<double> has_artificial_stress_;  ///< 1 where R != 0, else 0 (pair loops)
   std::vector<double> pressure_over_rho2_;     ///< p / rho^2 per particle (forces loop)
   /// Per real particle: a fluid without artificial stress whose neighbour candidates are all
-  /// of its own material and mass (the pair loops take the uniform-fluid sums); set at each
+  /// of its own material (the pair loops take the uniform-fluid sums); set at each
   /// rebuild.
   std::vector<std::uint8_t> uniform_fluid_;
   std::vector<double> viscosity_linear_, viscosity_quadratic_;  ///< alpha, beta per particle

@@ -172,8 +172,8 @@ double bond_work(const PairInputs<dim>& in, const Particles<dim>& p, const BondN
   Matrix motion = Matrix::Zero();
   for (std::size_t k = bonds.bonds_begin(a); k < bonds.bonds_end(a); ++k) {
     const Bond<dim>& bond = bonds.bond(k);
-    motion += p.reference_volume[bond.other] *
-              difference<dim>(in.velocity, a, bond.other) * bond.gradient.transpose();
+    motion += p.reference_volume[bond.other] * difference<dim>(in.velocity, a, bond.other) *
+              bond.gradient.transpose();
   }
   const double inverse_reference_density = p.reference_volume[a] / p.mass[a];
   return block<dim>(p.bond_stress[a]).cwiseProduct(motion).sum() * inverse_reference_density;

@@ -157,13 +157,14 @@ def main():
     if not abs(amplitude / expected - 1) < 0.1:
         failures.append(f"tip amplitude {amplitude:.4f} m, expected {expected:.4f} m +- 10 %")
 
-    # Energy: the artificial stress force has no counterpart in the energy equation, so the
-    # total energy oscillates with the bending (measured up to 11 % of the initial kinetic
-    # energy at H/6; 5e-4 with the artificial stress off). Bound 20 %, and no drift.
+    # Energy: conserved to round-off by the compatible energy equation, which charges each
+    # particle with the work of every pair force (the artificial stress included) over the
+    # half kicks that applied it (docs/sph.md, "The compatible energy equation"; measured
+    # 6e-15 of the initial kinetic energy, against 2e-3 with the trapezoidal energy equation).
     worst, last = energy(work / "coarse")
-    print(f"total energy: max deviation {worst:.3f}, final {last:+.3f} of the initial kinetic "
+    print(f"total energy: max deviation {worst:.3g}, final {last:+.3g} of the initial kinetic "
           f"energy")
-    if not (worst < 0.2 and abs(last) < 0.05):
+    if not (worst < 1e-9 and abs(last) < 1e-9):
         failures.append(f"energy: max deviation {worst:.3f}, final {last:+.3f} of kinetic")
 
     print(f"runs: {wall:.1f} s wall (side by side, one thread each)")

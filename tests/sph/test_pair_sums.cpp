@@ -309,9 +309,10 @@ TEST(PairSums, UniformFluidSumsAgreeWithTheGeneralSums) {
   Eigen::Matrix3d G;
   G << -3e4, 1e3, 0, 2e3, -1e4, 5e3, 0, -1e3, 2e4;
   Cloud c = lattice(6, G, 11);
-  // The fast path's precondition: one material, one particle mass (a lattice of one density).
+  // The fast path's precondition: one material; the masses may differ (a charge laid out in
+  // cylindrical cells).
   for (std::size_t a = 0; a < c.size(); ++a) {
-    c.mass[a] = 7800e-9;
+    c.mass[a] = 7800e-9 * (1.0 + 0.2 * std::sin(0.7 * static_cast<double>(a)));
     c.volume[a] = c.mass[a] / c.density[a];
   }
   const PairInputs<3> in = c.inputs();
@@ -345,6 +346,40 @@ TEST(PairSums, UniformFluidSumsAgreeWithTheGeneralSums) {
       EXPECT_NEAR(f_fluid.mass_gradient[d], f_general.mass_gradient[d],
                   1e-12 * std::fabs(f_general.mass_gradient[d]) + 1e-9);
     }
+  }
+}
+
+TEST(PairSums, WorkSumsArePowerSumsWithTheViscosityOfOtherVelocities) {
+  // The work sums read the work velocity for the power and the viscosity velocity for Pi_ab:
+  // with both the same they are the rates' energy sums; with a uniform translation added to
+  // the work velocity (no relative motion: no work) they are those of the viscosity velocity
+  // alone, and with a translation added to the viscosity velocity, unchanged (Pi_ab reads only
+  // differences).
+  Eigen::Matrix3d G;
+  G << -3e4, 1e3, 0, 2e3, -1e4, 5e3, 0, -1e3, 2e4;
+  Cloud c = lattice(6, G, 11);
+  PairInputs<3> in = c.inputs();
+  std::vector<double> shifted = c.velocity;
+  for (std::size_t i = 0; i < shifted.size(); ++i) shifted[i] += 40.0 * static_cast<double>(i % 3);
+  for (std::size_t a = 0; a < c.size(); a += 7) {
+    in.velocity = c.velocity.data();
+    in.viscosity_velocity = c.velocity.data();
+    const RateSums<3> rates = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    const RateSums<3> same = work_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    in.viscosity_velocity = shifted.data();
+    const RateSums<3> translated_viscosity = work_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    const double scale = std::fabs(rates.viscous_heating) + 1e-300;
+    EXPECT_NEAR(same.viscous_heating, rates.viscous_heating, 1e-12 * scale);
+    EXPECT_NEAR(translated_viscosity.viscous_heating, rates.viscous_heating, 1e-9 * scale);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(same.weighted[i][j], rates.weighted[i][j],
+                    1e-12 * std::fabs(rates.weighted[i][j]) + 1e-12);
+      }
+    in.velocity = shifted.data();  // the work velocity translated: the same relative motion
+    in.viscosity_velocity = c.velocity.data();
+    const RateSums<3> translated_work = work_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    EXPECT_NEAR(translated_work.viscous_heating, rates.viscous_heating, 1e-9 * scale);
   }
 }
 

@@ -16,6 +16,9 @@ ringfrag_sph_check(detonation check_detonation.py)
 # numerics); the plain one runs them with a fixed h.
 ringfrag_sph_check(detonation_variable_h check_detonation.py --variable-h)
 ringfrag_sph_check(gurney check_gurney.py)
+# Total energy conserved to round-off by the compatible energy equation (1 and 2 ranks).
+ringfrag_sph_check(energy_conservation check_energy_conservation.py)
+set_tests_properties(sph.energy_conservation PROPERTIES PROCESSORS 2)
 ringfrag_sph_check(thread_independence check_thread_independence.py)
 ringfrag_sph_check(ring_without_damage check_ring_without_damage.py)
 # Radial equilibrium of the ring wall: no layer-to-layer stress mode (docs/sph.md "Density diffusion").
