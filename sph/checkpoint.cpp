@@ -123,6 +123,7 @@ void Simulation<dim>::transfer(Archive& a) {
   a.io(hourglass_work_);
   a.io(hourglass_acceleration_);
   a.io(previous_dt_);
+  a.io(viscosity_velocity_);  // v^{n+1/2} of the real particles (compatible energy)
   a.io(bonds_after_update_);  // the compatible energy equation's first half kick (add_pair_work)
   a.io(profile_);
   a.io(failures_);

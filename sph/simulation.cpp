@@ -196,6 +196,7 @@ void Simulation<dim>::step(double dt) {
   const std::size_t n = p_.n_real;
   long active = 0;
   const bool compatible = settings_.compatible_energy;
+  const bool after_forces = viscosity_velocity_.size() == n;  // empty before the first step
   if (compatible) {
     work_velocity_.resize(p_.size());
     viscosity_velocity_.resize(p_.size());
@@ -208,8 +209,8 @@ void Simulation<dim>::step(double dt) {
     const bool moves = p_.active[a] && !p_.fixed[a];
     if (moves) p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 1. kick
     if (compatible) {  // the last forces acted from v^{n-1/2} over v^n to v^{n+1/2}
-      const Vec<dim> half = moves ? Vec<dim>(start - 0.5 * previous * p_.acceleration[a]) : start;
-      viscosity_velocity_[a] = half;
+      if (!(moves && after_forces)) viscosity_velocity_[a] = start;
+      const Vec<dim> half = viscosity_velocity_[a];
       work_velocity_[a] =
           (0.25 * previous * (half + start) + 0.25 * dt * (start + p_.velocity[a])) / mean_dt;
     }
@@ -270,6 +271,9 @@ void Simulation<dim>::step(double dt) {
   start = Clock::now();
   external_work_ += load_work(0.5 * dt);  // over the second half kick
   hourglass_work_ += hourglass_work(0.5 * dt);
+  // The velocities these forces' viscosity read, v^{n+1/2}, for the next step's pair work: kept
+  // as they are, not recomputed from v^{n+1} (a ghost of another rank carries them to the bit).
+  if (compatible) viscosity_velocity_.assign(p_.velocity.begin(), p_.velocity.begin() + p_.n_real);
 #pragma omp parallel for
   for (std::size_t a = 0; a < p_.n_real; ++a) {  // (n_real changes when particles migrate)
     if (p_.active[a] && !p_.fixed[a]) p_.velocity[a] += 0.5 * dt * p_.acceleration[a];  // 8.
@@ -1072,7 +1076,7 @@ EnergyBalance Simulation<dim>::energy() const {
     e.kinetic += 0.5 * p_.mass[a] * p_.velocity[a].squaredNorm();
     e.internal += p_.mass[a] * p_.specific_energy[a];
   }
-  if (settings_.compatible_energy) {
+  if (settings_.compatible_energy && viscosity_velocity_.size() >= p_.n_real) {
     // The last half kick's pair work, which add_pair_work adds to e at the next step: the
     // forces' share of the acceleration times the mean velocity over that kick.
     const double half_dt = 0.5 * previous_dt_;
@@ -1080,7 +1084,7 @@ EnergyBalance Simulation<dim>::energy() const {
       if (!p_.active[a] || p_.fixed[a]) continue;
       Vec<dim> pair = p_.acceleration[a] - load_acceleration(a);
       if (hourglass_acceleration_.size() == p_.n_real) pair -= hourglass_acceleration_[a];
-      const Vec<dim> mean_velocity = p_.velocity[a] - 0.5 * half_dt * p_.acceleration[a];
+      const Vec<dim> mean_velocity = 0.5 * (viscosity_velocity_[a] + p_.velocity[a]);
       e.internal -= half_dt * p_.mass[a] * pair.dot(mean_velocity);
     }
   }
