@@ -321,8 +321,13 @@ def case_noh(small, out):
         e_exact = 0.5 * NOH_INFLOW ** 2                           # all the inflow's KE
         checks.append(("(info) shock radius / (t/3)", True,
                        f"{r_shock:.4f} / {r_exact:.4f} m = {r_shock / r_exact:.3f}"))
-        checks.append((f"(info) post-shock density plateau (0.25-0.75 r_s) / {NOH_POST_SHOCK_DENSITY:.0f}", True,
-                       f"{rho_plateau:.2f} / {NOH_POST_SHOCK_DENSITY:.0f} = {rho_plateau / NOH_POST_SHOCK_DENSITY:.3f}; "
+        # Issue 17: within 5 % of Noh's 16 at dx = 0.01 (measured 0.954 with the summation
+        # density and the compatible energy equation, docs/sph.md "Noh"); reported at 0.02.
+        plateau_ratio = rho_plateau / NOH_POST_SHOCK_DENSITY
+        checks.append((f"{'(info) ' if small else ''}post-shock density plateau (0.25-0.75 r_s) / "
+                       f"{NOH_POST_SHOCK_DENSITY:.0f}{'' if small else ' within 5 %'}",
+                       small or abs(plateau_ratio - 1) <= 0.05,
+                       f"{rho_plateau:.2f} / {NOH_POST_SHOCK_DENSITY:.0f} = {plateau_ratio:.3f}; "
                        f"spread (std) {f['density'][plateau].std():.2f}; |u_r| {np.abs(vr[plateau]).mean():.4f} m/s"))
         # The same region's density from the particles themselves: their masses (the scene's
         # concentric rings: ring k at (k + 1/2) dx holds pi (2k + 1) dx^2 rho0 in n_k particles)

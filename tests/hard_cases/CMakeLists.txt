@@ -19,3 +19,9 @@ add_test(NAME hard_cases.small_noh_rings
                  -o ${CMAKE_CURRENT_BINARY_DIR}/small_noh_rings
                  --sph $<TARGET_FILE:ringfrag-sph>)
 set_tests_properties(hard_cases.small_noh_rings PROPERTIES TIMEOUT 300)
+# hard_cases.noh: the Noh implosion at dx = 0.01, its post-shock density within 5 % of 16
+# (issue 17; docs/sph.md "Noh: the density behind the shock"). About 30 s.
+add_test(NAME hard_cases.noh
+         COMMAND ${RINGFRAG_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/hard-cases.py --only noh
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/noh --sph $<TARGET_FILE:ringfrag-sph>)
+set_tests_properties(hard_cases.noh PROPERTIES TIMEOUT 300)
