@@ -19,6 +19,12 @@ namespace ringfrag::sph {
 
 namespace pair_detail {
 
+/// Which of the rates loop's sums a pass computes: all of them (the trapezoidal energy
+/// equation's rates), the kinematic ones only (the velocity gradient, the divergence, the
+/// correction moments, max mu: the rates of the compatible energy equation, whose energy comes
+/// from the work pass), or the energy sums only with Pi_ab from in.viscosity_velocity (work_sums).
+enum class Sums { all, kinematic, work };
+
 /// mu_ab of Monaghan 1992, h_ab v_ab . x_ab / (r^2 + 0.01 h_ab^2) for an approaching pair, else
 /// 0 (no branch: approach and recession alternate unpredictably between pairs).
 inline double approach_rate(double v_dot_x, double r2, double h_ab) {
@@ -55,9 +61,16 @@ struct Centre {
 
 namespace pair_detail {
 
+/// A row-major dim x dim accumulator into a RateSums member.
+template <int dim>
+void store(const double* from, double (&to)[dim][dim]) {
+  for (int i = 0; i < dim; ++i)
+    for (int j = 0; j < dim; ++j) to[i][j] = from[i * dim + j];
+}
+
 /// rate_sums with the pair form across an interface fixed at compile time (Eq. 1 costs no
-/// division per pair); `work`: the energy sums only, Pi_ab from in.viscosity_velocity (work_sums).
-template <int dim, bool solid, bool volume_form, bool contact, bool work>
+/// division per pair), of the `sums` asked for.
+template <int dim, bool solid, bool volume_form, bool contact, Sums sums>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
   RateSums<dim> s;
@@ -73,14 +86,14 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const int* material_of = in.material;
   const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
+  constexpr bool work = sums == Sums::work, energy = sums != Sums::kinematic;
   const double* viscosity_velocity = work ? in.viscosity_velocity : velocity;
   double centre_viscosity_velocity[dim];
   for (int d = 0; d < dim; ++d) centre_viscosity_velocity[d] = viscosity_velocity[dim * a + d];
   double weighted[dim * dim] = {}, velocity_sum[dim * dim] = {}, moment[dim * dim] = {},
                         filled[dim * dim] = {}, own_weighted[dim * dim] = {};
   double divergence = 0, heating = 0, other_work = 0, laplacian = 0, weighted_trace = 0;
-  double max_mu = 0;
-  double flagged = 0, other_material = 0;
+  double max_mu = 0, flagged = 0, other_material = 0;
 #pragma omp simd reduction(+ : weighted[:dim * dim], velocity_sum[:dim * dim], moment[:dim * dim], \
                                filled[:dim * dim], own_weighted[:dim * dim], divergence, heating, \
                                other_work, flagged, other_material, laplacian, weighted_trace)    \
@@ -97,25 +110,28 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       dv_grad += dv[d] * grad[d];
     }
     const double mb = mass[b], vb = volume[b];
-    double weight = mb;  // m_b rho_a / rho_b across an interface in the volume form
-    if constexpr (volume_form) weight *= material_of[b] == material ? 1.0 : centre.rho / density[b];
-    if constexpr (contact) {  // the other materials' pairs do work through the pressure only
-      const double other = material_of[b] == material ? 0.0 : weight;
-      other_work += other * dv_grad;
-      weight -= other;
-    }
-    if constexpr (solid) {
-      for (int i = 0; i < dim; ++i)
-        for (int j = 0; j < dim; ++j) weighted[i * dim + j] += weight * dv[i] * grad[j];
-    } else {  // a fluid's stress is -p I: the trace is all its stress power reads
-      weighted_trace += weight * dv_grad;
+    if constexpr (energy) {
+      double weight = mb;  // m_b rho_a / rho_b across an interface in the volume form
+      if constexpr (volume_form) {
+        weight *= material_of[b] == material ? 1.0 : centre.rho / density[b];
+      }
+      if constexpr (contact) {  // the other materials' pairs do work through the pressure only
+        const double other = material_of[b] == material ? 0.0 : weight;
+        other_work += other * dv_grad;
+        weight -= other;
+      }
+      if constexpr (solid) {
+        const double own_weight = material_of[b] == material ? weight : 0.0;
+        for (int i = 0; i < dim; ++i)
+          for (int j = 0; j < dim; ++j) {
+            weighted[i * dim + j] += weight * dv[i] * grad[j];
+            own_weighted[i * dim + j] += own_weight * dv[i] * grad[j];
+          }
+      } else {  // a fluid's stress is -p I: the trace is all its stress power reads
+        weighted_trace += weight * dv_grad;
+      }
     }
     if constexpr (!work) divergence += vb * dv_grad;
-    if constexpr (solid) {
-      const double own_weight = material_of[b] == material ? weight : 0.0;
-      for (int i = 0; i < dim; ++i)
-        for (int j = 0; j < dim; ++j) own_weighted[i * dim + j] += own_weight * dv[i] * grad[j];
-    }
     if constexpr (solid && !work) {
       const double same = material_of[b] == material ? vb : 0.0;  // V_b or 0, no branch
       other_material += material_of[b] == material ? 0.0 : 1.0;
@@ -129,24 +145,21 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
     }
     const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
                                                  0.5 * (centre.h + smoothing[b]));
-    const double pi_ab =
-        pair_detail::viscosity(mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
-                               0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
-    heating -= 0.5 * mb * pi_ab * dv_grad;
-    max_mu = std::max(max_mu, -mu);  // mu <= 0
+    if constexpr (energy) {
+      const double pi_ab = pair_detail::viscosity(
+          mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
+          0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
+      heating -= 0.5 * mb * pi_ab * dv_grad;
+    }
+    if constexpr (!work) max_mu = std::max(max_mu, -mu);  // mu <= 0
     flagged += flag[b];
   }
   if constexpr (!solid) {  // isotropic with the trace, as uniform_fluid_rate_sums
     for (int i = 0; i < dim; ++i) weighted[i * dim + i] = weighted_trace / dim;
   }
-  for (int i = 0; i < dim; ++i)
-    for (int j = 0; j < dim; ++j) {
-      s.weighted[i][j] = weighted[i * dim + j];
-      s.velocity_sum[i][j] = velocity_sum[i * dim + j];
-      s.moment[i][j] = moment[i * dim + j];
-      s.filled_moment[i][j] = filled[i * dim + j];
-      s.own_weighted[i][j] = own_weighted[i * dim + j];
-    }
+  store<dim>(weighted, s.weighted), store<dim>(velocity_sum, s.velocity_sum);
+  store<dim>(moment, s.moment), store<dim>(filled, s.filled_moment);
+  store<dim>(own_weighted, s.own_weighted);
   s.divergence = divergence;
   s.density_laplacian = 2.0 * laplacian;
   s.viscous_heating = heating;
@@ -235,16 +248,16 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
 
 namespace pair_detail {
 
-/// rate_sums of the case's interface form, all sums or (`work`) the energy sums.
-template <int dim, bool solid, bool work>
+/// rate_sums of the case's interface form.
+template <int dim, bool solid, Sums sums>
 RateSums<dim> rate_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                 std::size_t end) {
   if (in.interface_pressure_contact) {
-    return in.interface_volume_form ? rate_sums<dim, solid, true, true, work>(in, a, begin, end)
-                                    : rate_sums<dim, solid, false, true, work>(in, a, begin, end);
+    return in.interface_volume_form ? rate_sums<dim, solid, true, true, sums>(in, a, begin, end)
+                                    : rate_sums<dim, solid, false, true, sums>(in, a, begin, end);
   }
-  return in.interface_volume_form ? rate_sums<dim, solid, true, false, work>(in, a, begin, end)
-                                  : rate_sums<dim, solid, false, false, work>(in, a, begin, end);
+  return in.interface_volume_form ? rate_sums<dim, solid, true, false, sums>(in, a, begin, end)
+                                  : rate_sums<dim, solid, false, false, sums>(in, a, begin, end);
 }
 
 }  // namespace pair_detail
@@ -252,13 +265,20 @@ RateSums<dim> rate_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::s
 template <int dim, bool solid>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
-  return pair_detail::rate_sums_of_form<dim, solid, false>(in, a, begin, end);
+  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::all>(in, a, begin, end);
+}
+
+template <int dim, bool solid>
+RateSums<dim> kinematic_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                  std::size_t end) {
+  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::kinematic>(in, a, begin,
+                                                                                  end);
 }
 
 template <int dim, bool solid>
 RateSums<dim> work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
-  return pair_detail::rate_sums_of_form<dim, solid, true>(in, a, begin, end);
+  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::work>(in, a, begin, end);
 }
 
 namespace pair_detail {
@@ -291,8 +311,8 @@ ForceSums<dim> corrected_force_sums(const PairInputs<dim>& in, std::size_t a, st
 
 namespace pair_detail {
 
-/// uniform_fluid_rate_sums, or (`work`) its energy sums with Pi_ab from in.viscosity_velocity.
-template <int dim, bool work>
+/// uniform_fluid_rate_sums of the `sums` asked for.
+template <int dim, Sums sums>
 RateSums<dim> uniform_fluid_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                  std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
@@ -301,6 +321,7 @@ RateSums<dim> uniform_fluid_sums(const PairInputs<dim>& in, std::size_t a, std::
                *sound_speed = in.sound_speed, *volume = in.volume;
   const float* gradient_factor = in.gradient_factor;
   const std::uint32_t* neighbour = in.neighbour;
+  constexpr bool work = sums == Sums::work, energy = sums != Sums::kinematic;
   const double* viscosity_velocity = work ? in.viscosity_velocity : velocity;
   double centre_viscosity_velocity[dim];
   for (int d = 0; d < dim; ++d) centre_viscosity_velocity[d] = viscosity_velocity[dim * a + d];
@@ -319,16 +340,18 @@ RateSums<dim> uniform_fluid_sums(const PairInputs<dim>& in, std::size_t a, std::
       v_dot_x += (centre_viscosity_velocity[d] - viscosity_velocity[dim * b + d]) * x_ab[d];
       dv_grad += dv[d] * grad[d];
     }
-    const double mb = mass[b];
-    power += mb * dv_grad;
     if constexpr (!work) divergence += volume[b] * dv_grad;
     const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
                                                  0.5 * (centre.h + smoothing[b]));
-    const double pi_ab =
-        pair_detail::viscosity(mu, centre.alpha, centre.beta, 0.5 * (centre.c + sound_speed[b]),
-                               0.5 * (centre.rho + density[b]));
-    heating -= 0.5 * mb * pi_ab * dv_grad;
-    max_mu = std::max(max_mu, -mu);  // mu <= 0
+    if constexpr (energy) {
+      const double mb = mass[b];
+      power += mb * dv_grad;
+      const double pi_ab =
+          pair_detail::viscosity(mu, centre.alpha, centre.beta, 0.5 * (centre.c + sound_speed[b]),
+                                 0.5 * (centre.rho + density[b]));
+      heating -= 0.5 * mb * pi_ab * dv_grad;
+    }
+    if constexpr (!work) max_mu = std::max(max_mu, -mu);  // mu <= 0
   }
   RateSums<dim> s;  // weighted: isotropic with the trace m_b sum (v_b - v_a) . grad W
   for (int i = 0; i < dim; ++i) s.weighted[i][i] = power / dim;
@@ -343,13 +366,19 @@ RateSums<dim> uniform_fluid_sums(const PairInputs<dim>& in, std::size_t a, std::
 template <int dim>
 RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                       std::size_t end) {
-  return pair_detail::uniform_fluid_sums<dim, false>(in, a, begin, end);
+  return pair_detail::uniform_fluid_sums<dim, pair_detail::Sums::all>(in, a, begin, end);
+}
+
+template <int dim>
+RateSums<dim> uniform_fluid_kinematic_rate_sums(const PairInputs<dim>& in, std::size_t a,
+                                                std::size_t begin, std::size_t end) {
+  return pair_detail::uniform_fluid_sums<dim, pair_detail::Sums::kinematic>(in, a, begin, end);
 }
 
 template <int dim>
 RateSums<dim> uniform_fluid_work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                       std::size_t end) {
-  return pair_detail::uniform_fluid_sums<dim, true>(in, a, begin, end);
+  return pair_detail::uniform_fluid_sums<dim, pair_detail::Sums::work>(in, a, begin, end);
 }
 
 template <int dim>
@@ -477,6 +506,12 @@ ForceSums<dim> artificial_stress_acceleration(const PairInputs<dim>& in, std::si
                                               std::size_t);                                        \
   template RateSums<dim> rate_sums<dim, false>(const PairInputs<dim>&, std::size_t, std::size_t,   \
                                                std::size_t);                                       \
+  template RateSums<dim> kinematic_rate_sums<dim, true>(const PairInputs<dim>&, std::size_t,       \
+                                                        std::size_t, std::size_t);                 \
+  template RateSums<dim> kinematic_rate_sums<dim, false>(const PairInputs<dim>&, std::size_t,      \
+                                                         std::size_t, std::size_t);                \
+  template RateSums<dim> uniform_fluid_kinematic_rate_sums<dim>(                                   \
+      const PairInputs<dim>&, std::size_t, std::size_t, std::size_t);                              \
   template RateSums<dim> work_sums<dim, true>(const PairInputs<dim>&, std::size_t, std::size_t,    \
                                               std::size_t);                                        \
   template RateSums<dim> work_sums<dim, false>(const PairInputs<dim>&, std::size_t, std::size_t,   \

@@ -109,6 +109,13 @@ template <int dim, bool solid>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end);
 
+/// The kinematic sums of rate_sums only (velocity_sum, moment, filled_moment, divergence,
+/// density_laplacian, max_mu and the neighbour counts): the rates of the compatible energy
+/// equation, whose energy comes from work_sums; the energy members are not set.
+template <int dim, bool solid>
+RateSums<dim> kinematic_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                  std::size_t end);
+
 /// The energy sums of rate_sums (weighted, own_weighted for a solid, other_work, viscous_heating)
 /// with the work velocity `in.velocity` and Pi_ab from `in.viscosity_velocity`: the work the
 /// pair forces of one evaluation do on particle a over a time in which the particles move by
@@ -138,7 +145,10 @@ ForceSums<dim> corrected_force_sums(const PairInputs<dim>& in, std::size_t a, st
 template <int dim>
 RateSums<dim> uniform_fluid_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                       std::size_t end);
-/// work_sums for such a particle.
+/// kinematic_rate_sums and work_sums for such a particle.
+template <int dim>
+RateSums<dim> uniform_fluid_kinematic_rate_sums(const PairInputs<dim>& in, std::size_t a,
+                                                std::size_t begin, std::size_t end);
 template <int dim>
 RateSums<dim> uniform_fluid_work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                       std::size_t end);

@@ -546,6 +546,8 @@ void Simulation<dim>::compute_rates() {
   const PairInputs<dim> others = bonds_.others(in);
   torn_.assign(n, 0);
   if (settings_.interface_pressure_contact) other_power_.assign(n, 0.0);
+  // The compatible energy equation takes the energy from the work pass (add_pair_work)
+  const bool energy = !settings_.compatible_energy;
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < n; ++a) {
     if (!p_.active[a]) continue;
@@ -561,11 +563,9 @@ void Simulation<dim>::compute_rates() {
     // A fluid (no strength) needs only the divergence: its update uses no deviatoric rate.
     const bool strength = materials_[p_.material[a]]->hardening() != nullptr;
     const std::size_t begin = search_.begin(a), end = search_.end(a);
-    const RateSums<dim> s = uniform_fluid_[a] ? uniform_fluid_rate_sums<dim>(in, a, begin, end)
-                            : strength        ? rate_sums<dim, true>(in, a, begin, end)
-                                              : rate_sums<dim, false>(in, a, begin, end);
+    const RateSums<dim> s = rates_of(in, a, begin, end, strength);
     double heating = s.viscous_heating;
-    if (has_artificial_stress_[a] != 0 || s.artificial_stress_neighbours > 0) {
+    if (energy && (has_artificial_stress_[a] != 0 || s.artificial_stress_neighbours > 0)) {
       heating += artificial_stress_heating<dim>(in, a, begin, end);
     }
     using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
@@ -607,8 +607,10 @@ void Simulation<dim>::compute_rates() {
     stress_power_[a].setZero();
     stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
     if (settings_.momentum_correction && strength) correct_momentum(a, s);
-    p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating +
-                        interface_power(a, s.other_work / (rho * rho));
+    if (energy) {
+      p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating +
+                          interface_power(a, s.other_work / (rho * rho));
+    }
     max_mu_[a] = s.max_mu;
   }
 }
@@ -663,7 +665,9 @@ void Simulation<dim>::add_pair_work(double dt) {
   const PairInputs<dim> others = bonds_.others(in);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::size_t a = 0; a < p_.n_real; ++a) {
-    if (p_.active[a]) p_.specific_energy[a] += mean_dt * pair_work_rate(in, others, a);
+    if (!p_.active[a]) continue;
+    p_.energy_rate[a] = pair_work_rate(in, others, a);  // also the next EOS update's predictor
+    p_.specific_energy[a] += mean_dt * p_.energy_rate[a];
   }
   std::swap(p_.velocity, work_velocity_);  // (the ghosts' are refreshed after the drift)
 }
@@ -736,8 +740,7 @@ Tensor3 Simulation<dim>::contact_stress(std::size_t b) const {
 template <int dim>
 void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others,
                                    std::size_t a) {
-  const RateSums<dim> s =
-      rate_sums<dim, true>(others, a, bonds_.others_begin(a), bonds_.others_end(a));
+  const RateSums<dim> s = rates_of(others, a, bonds_.others_begin(a), bonds_.others_end(a), true);
   const BondRates r = bond_rates(in, p_, bonds_, a);
   const double rho = p_.density[a];
   p_.velocity_gradient[a] = r.velocity_gradient;
@@ -756,10 +759,25 @@ void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<d
   pair_power.template topLeftCorner<dim, dim>() =
       Eigen::Map<const Block>(&s.weighted[0][0]) / (rho * rho);
   stress_power_[a] = power;
-  p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating +
-                      contract(contact_stress(a), pair_power) +
-                      interface_power(a, s.other_work / (rho * rho));
+  if (!settings_.compatible_energy) {
+    p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating +
+                        contract(contact_stress(a), pair_power) +
+                        interface_power(a, s.other_work / (rho * rho));
+  }
   max_mu_[a] = s.max_mu;
+}
+
+template <int dim>
+RateSums<dim> Simulation<dim>::rates_of(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                        std::size_t end, bool strength) const {
+  if (settings_.compatible_energy) {  // the kinematic sums: the energy comes from add_pair_work
+    return uniform_fluid_[a] ? uniform_fluid_kinematic_rate_sums<dim>(in, a, begin, end)
+           : strength        ? kinematic_rate_sums<dim, true>(in, a, begin, end)
+                             : kinematic_rate_sums<dim, false>(in, a, begin, end);
+  }
+  return uniform_fluid_[a] ? uniform_fluid_rate_sums<dim>(in, a, begin, end)
+         : strength        ? rate_sums<dim, true>(in, a, begin, end)
+                           : rate_sums<dim, false>(in, a, begin, end);
 }
 
 template <int dim>
@@ -778,7 +796,7 @@ void Simulation<dim>::update_materials(double dt) {
         p_.density[a] *= std::exp(dt * p_.density_rate[a] / p_.density[a]);
       }
       // The compatible energy equation has added the work up to this step's first half kick;
-      // the EOS reads it with the second half's predicted from the rates (sigma^n).
+      // the EOS reads it with the second half's predicted from that work's rate.
       const double committed_energy = p_.specific_energy[a];
       if (!settings_.compatible_energy) p_.specific_energy[a] += dt * p_.energy_rate[a];
       if (settings_.variable_smoothing) {

@@ -333,6 +333,10 @@ class Simulation {
   /// The rates of bonded particle a: F, L and rho from the bonds, the energy rate with the
   /// other pairs' terms (`others`: the lists without the bonds).
   void bonded_rates(const PairInputs<dim>& in, const PairInputs<dim>& others, std::size_t a);
+  /// The rates loop's sums of particle a over the neighbours [begin, end) of `in`: all of them,
+  /// or the kinematic ones only with the compatible energy equation.
+  RateSums<dim> rates_of(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                         std::size_t end, bool strength) const;
   void update_materials(double dt);
   void compute_forces();
   /// The per-particle inputs of the forces loop (sigma / rho^2 and its variants, the
