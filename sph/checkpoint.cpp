@@ -104,12 +104,13 @@ void DomainDecomposition<dim>::transfer(Archive& a) {
 
 template <int dim>
 void Simulation<dim>::transfer(Archive& a) {
-  // Not stored, recomputed before use every step: stress_power_, pair_gradient_, volume_,
-  // stress_over_rho2_, pressure_over_rho2_, has_artificial_stress_, the per-particle viscosity
-  // coefficients. Fixed by the case: materials_, numerics_, boundaries_, settings_, kernel_.
-  // uniform_fluid_ follows from the candidates (set at their build; recomputed on loading).
-  // The bonds (bonds_, torn_) are rebuilt every step from the particles' bond
-  // fields; hourglass_acceleration_ is stored (the next step's first half kick reads it).
+  // Not stored, recomputed before use every step: stress_power_, volume_, work_velocity_. Not
+  // stored, recomputed on loading as the last step left them (the next step's pair work reads
+  // them): pair_gradient_, the bonds, stress_over_rho2_, pressure_over_rho2_,
+  // has_artificial_stress_, the per-particle viscosity coefficients. Fixed by the case:
+  // materials_, numerics_, boundaries_, settings_, kernel_. uniform_fluid_ follows from the
+  // candidates (set at their build; recomputed on loading). torn_ is rebuilt every step;
+  // hourglass_acceleration_ is stored (the next step's first half kick reads it).
   a.io(p_);
   search_.transfer(a);
   a.io(max_mu_);
@@ -122,9 +123,11 @@ void Simulation<dim>::transfer(Archive& a) {
   a.io(external_work_);
   a.io(hourglass_work_);
   a.io(hourglass_acceleration_);
+  // The compatible energy equation's next pair work (add_pair_work): the last dt, the velocities
+  // the last forces' viscosity read (real particles), and how the last bonds were built.
   a.io(previous_dt_);
-  a.io(viscosity_velocity_);  // v^{n+1/2} of the real particles (compatible energy)
-  a.io(bonds_after_update_);  // the compatible energy equation's first half kick (add_pair_work)
+  a.io(viscosity_velocity_);
+  a.io(bonds_after_update_);
   a.io(profile_);
   a.io(failures_);
   if (decomposition_) {  // distributed runs only: a serial checkpoint is as before

@@ -109,7 +109,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
       v_dot_x += (centre_viscosity_velocity[d] - viscosity_velocity[dim * b + d]) * x_ab[d];
       dv_grad += dv[d] * grad[d];
     }
-    const double mb = mass[b], vb = volume[b];
+    const double mb = mass[b], vb = work ? 0.0 : volume[b];  // (the work pass reads no V_b)
     if constexpr (energy) {
       double weight = mb;  // m_b rho_a / rho_b across an interface in the volume form
       if constexpr (volume_form) {

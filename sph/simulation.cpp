@@ -604,10 +604,12 @@ void Simulation<dim>::compute_rates() {
     // motion in it, the steel at the bore dilated, went into tension and failed in the first
     // microseconds (18 % of the 1:1 ring failed by 10 us, against 4 % this way).
     p_.density_rate[a] = -rho * gradient.trace() + density_diffusion(a, s.density_laplacian);
-    stress_power_[a].setZero();
-    stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
-    if (settings_.momentum_correction && strength) correct_momentum(a, s);
-    if (energy) {
+    const bool corrected = settings_.momentum_correction && strength;
+    if (corrected) correct_momentum(a, s);
+    if (energy) {  // (the trapezoidal energy equation's rate, and its power for the correction)
+      stress_power_[a].setZero();
+      stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
+      if (corrected) stress_power_[a] += momentum_correction_power(a, s);
       p_.energy_rate[a] = contract(p_.stress[a], stress_power_[a]) + heating +
                           interface_power(a, s.other_work / (rho * rho));
     }
@@ -621,7 +623,6 @@ void Simulation<dim>::correct_momentum(std::size_t a, const RateSums<dim>& s) {
   const Tensor3 correction =
       momentum_correction<dim>(Block(Eigen::Map<const Block>(&s.filled_moment[0][0])));
   p_.kernel_correction[a] = correction;
-  stress_power_[a] += momentum_correction_power(a, s);
 }
 
 template <int dim>
@@ -751,6 +752,8 @@ void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<d
   // changes and F jumps (the motion around a crack is not affine); rho, and with it the EOS
   // pressure, must not (a 1 % jump of det F is 1.6 GPa in the steel).
   p_.density_rate[a] = torn_[a] ? 0.0 : -rho * r.velocity_gradient.trace();
+  max_mu_[a] = s.max_mu;
+  if (settings_.compatible_energy) return;  // its energy comes from add_pair_work
   // de/dt = P : dF / rho0 = sigma : L / rho over the bonds (to which the trapezoidal rule
   // applies), and Eq. 1's sum over the other pairs with the contact stress
   const Tensor3 power = r.velocity_gradient / rho;
@@ -759,12 +762,9 @@ void Simulation<dim>::bonded_rates(const PairInputs<dim>& in, const PairInputs<d
   pair_power.template topLeftCorner<dim, dim>() =
       Eigen::Map<const Block>(&s.weighted[0][0]) / (rho * rho);
   stress_power_[a] = power;
-  if (!settings_.compatible_energy) {
-    p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating +
-                        contract(contact_stress(a), pair_power) +
-                        interface_power(a, s.other_work / (rho * rho));
-  }
-  max_mu_[a] = s.max_mu;
+  p_.energy_rate[a] = contract(p_.stress[a], power) + s.viscous_heating +
+                      contract(contact_stress(a), pair_power) +
+                      interface_power(a, s.other_work / (rho * rho));
 }
 
 template <int dim>
@@ -955,7 +955,6 @@ void Simulation<dim>::prepare_force_inputs() {
   }
   flag_artificial_stress();
   refresh_viscosity_coefficients();
-  volume_.resize(p_.size());  // (read, not used, by the pair work's sums before the first rates)
 }
 
 template <int dim>

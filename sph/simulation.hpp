@@ -396,8 +396,8 @@ class Simulation {
   /// (M^-1), or there for the support's empty part only (the moment over every neighbour,
   /// `divergence correction`).
   enum class RateCorrection { none, full, divergence, vacuum };
-  /// The momentum correction of particle a after its rates loop: its kernel_correction L, and
-  /// the own material's share of its stress power read with L (settings_.momentum_correction)
+  /// The momentum correction of particle a after its rates loop: its kernel_correction L
+  /// (settings_.momentum_correction; its stress power: momentum_correction_power)
   void correct_momentum(std::size_t a, const RateSums<dim>& s);
   RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
