@@ -33,6 +33,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sph/array_growth.hpp"
 #include "sph/particles.hpp"
 
 namespace ringfrag {
@@ -40,19 +41,6 @@ class Archive;
 }
 
 namespace ringfrag::sph {
-
-/// v.resize(n) for an array whose contents are about to be rewritten: one that has to grow
-/// beyond its capacity is freed first, not copied (a rebuild's new candidate lists would
-/// otherwise hold the old and the new arrays at once, the peak of a rank's memory), and gets
-/// 1/16 headroom so that the next few rebuilds fit.
-template <class T>
-void resize_discarding(std::vector<T>& v, std::size_t n) {
-  if (n > v.capacity()) {
-    std::vector<T>().swap(v);
-    v.reserve(n + n / 16);
-  }
-  v.resize(n);
-}
 
 /// sum + x^2, fused where the target has FMA instructions. Without them (a build with
 /// RINGFRAG_NATIVE=OFF) std::fma is a library call, which made the pair loops several times
@@ -130,7 +118,7 @@ class NeighbourSearch {
     resize_discarding(neighbours_, candidates_.size());
     end_.assign(offset_.begin(), offset_.end() - 1);
     built_position_.assign(p.position.begin(), p.position.begin() + n);
-    built_smoothing_.resize(n);
+    resize_discarding(built_smoothing_, n);
     for (std::size_t a = 0; a < n; ++a) built_smoothing_[a] = p.search_radius(a);
   }
 
@@ -173,8 +161,8 @@ class NeighbourSearch {
     // h of the active particles, -inf for removed ones: then 2 h_ab = h_a + h_b is -inf and the
     // pair fails the test support > 0, so the loop reads one array instead of two.
     if (!stored_smoothing) {
-      selection_smoothing_.resize(p.size());
-      kernel_smoothing_.resize(p.size());
+      resize_discarding(selection_smoothing_, p.size());
+      resize_discarding(kernel_smoothing_, p.size());
 #pragma omp parallel for
       for (std::size_t i = 0; i < p.size(); ++i) {
         selection_smoothing_[i] = p.active[i] ? p.search_radius(i) : -INFINITY;
@@ -314,20 +302,20 @@ class NeighbourSearch {
     if (cells > 400'000'000) throw std::runtime_error("neighbour search: too many cells");
     // Counting sort of the particles by cell.
     cell_start_.assign(cells + 1, 0);
-    cell_of_.resize(p.size());
+    resize_discarding(cell_of_, p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
       cell_of_[i] = p.active[i] ? cell_index(p.position[i]) : UINT32_MAX;
       if (p.active[i]) ++cell_start_[cell_of_[i] + 1];
     }
     for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-    sorted_.resize(cell_start_[cells]);
+    resize_discarding(sorted_, cell_start_[cells]);
     std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.active[i]) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     }
     order_cells_by_id(p, cells);
-    for (auto& coordinate : sorted_coordinate_) coordinate.resize(sorted_.size());
-    sorted_smoothing_.resize(sorted_.size());
+    for (auto& coordinate : sorted_coordinate_) resize_discarding(coordinate, sorted_.size());
+    resize_discarding(sorted_smoothing_, sorted_.size());
     for (std::size_t s = 0; s < sorted_.size(); ++s) {
       for (int d = 0; d < dim; ++d) sorted_coordinate_[d][s] = p.position[sorted_[s]][d];
       sorted_smoothing_[s] = p.search_radius(sorted_[s]);

@@ -14,6 +14,7 @@
 
 #include "shared_materials/material_state.hpp"
 #include "shared_materials/tensor.hpp"
+#include "sph/array_growth.hpp"
 
 namespace ringfrag::sph {
 
@@ -135,23 +136,32 @@ struct Particles {
   /// Copies every field of particle `from` into slot `to`.
   void copy(std::size_t from, std::size_t to) { copy_from(*this, from, to); }
 
-  /// Reorders the real particles: new slot k holds old particle order[k] (cell sorting).
-  /// One field at a time, each into an array of the old one's capacity: a copy of the whole set
-  /// would double the particles' memory for the moment, and a tight array would be
-  /// reallocated by the ghosts appended next (every rebuild of a distributed run migrates).
+  /// Reorders the real particles: new slot k holds old particle order[k] (cell sorting,
+  /// migration). One field at a time through a scratch copy of its reordered entries, back into
+  /// the field's own array: a copy of the whole set would double the particles' memory for the
+  /// moment, and a new array for each field would leave the ghosts appended next to fault in
+  /// fresh pages (every rebuild of a distributed run migrates).
   void permute(const std::vector<std::size_t>& order) {
     for_each_field([&order](auto& field) {
-      std::remove_reference_t<decltype(field)> sorted;
-      sorted.reserve(std::max(field.capacity(), order.size()));
-      for (std::size_t i : order) sorted.push_back(field[i]);
-      field.swap(sorted);
+      std::remove_reference_t<decltype(field)> sorted(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
+      std::copy(sorted.begin(), sorted.end(), field.begin());
+      field.resize(order.size());
     });
     n_real = order.size();
   }
 
+  /// New entries are value-initialised, Eigen's set to zero (a remote ghost's record leaves some
+  /// fields unsent).
   void resize(std::size_t n) {
     const std::size_t old = size();
-    for_each_field([n](auto& field) { field.resize(n); });
+    for_each_field([n, old](auto& field) {
+      resize_keeping(field, n);
+      using T = typename std::remove_reference_t<decltype(field)>::value_type;
+      if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+        for (std::size_t i = old; i < n; ++i) field[i].setZero();  // Eigen leaves them undefined
+      }
+    });
     for (std::size_t i = old; i < n; ++i) ghost_source[i] = -1;  // new entries are not ghosts
   }
 

@@ -198,8 +198,8 @@ void Simulation<dim>::step(double dt) {
   const bool compatible = settings_.compatible_energy;
   const bool after_forces = viscosity_velocity_.size() == n;  // empty before the first step
   if (compatible) {
-    work_velocity_.resize(p_.size());
-    viscosity_velocity_.resize(p_.size());
+    resize_keeping(work_velocity_, p_.size());
+    resize_keeping(viscosity_velocity_, p_.size());
   }
   const double previous = previous_dt_, mean_dt = 0.5 * (previous_dt_ + dt);
 #pragma omp parallel for reduction(+ : active)
@@ -472,7 +472,7 @@ void Simulation<dim>::compute_summation_density() {
 
 template <int dim>
 void Simulation<dim>::flag_artificial_stress() {
-  has_artificial_stress_.resize(p_.size());
+  resize_discarding(has_artificial_stress_, p_.size());
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) {
     has_artificial_stress_[b] = p_.artificial_stress[b].squaredNorm() > 0 ? 1.0 : 0.0;
@@ -480,7 +480,7 @@ void Simulation<dim>::flag_artificial_stress() {
   if (!settings_.momentum_correction) return;
   // The artificial stress' pairs read R L^T, as the stress' (its share of a pair stays the
   // same as in Eq. 1); heating and forces read the same array, so energy is conserved.
-  corrected_artificial_stress_.resize(p_.size());
+  resize_discarding(corrected_artificial_stress_, p_.size());
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) {
     corrected_artificial_stress_[b] = p_.artificial_stress[b] * p_.kernel_correction[b].transpose();
@@ -490,8 +490,8 @@ void Simulation<dim>::flag_artificial_stress() {
 template <int dim>
 void Simulation<dim>::refresh_viscosity_coefficients() {
   const std::size_t size = p_.size();
-  viscosity_linear_.resize(size);
-  viscosity_quadratic_.resize(size);
+  resize_discarding(viscosity_linear_, size);
+  resize_discarding(viscosity_quadratic_, size);
 #pragma omp parallel for
   for (std::size_t b = 0; b < size; ++b) {
     viscosity_linear_[b] = numerics_[p_.material[b]].viscosity_linear;
@@ -536,13 +536,13 @@ template <int dim>
 void Simulation<dim>::compute_rates() {
   const std::size_t n = p_.n_real;
   flag_artificial_stress();
-  volume_.resize(p_.size());
+  resize_discarding(volume_, p_.size());
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) volume_[b] = p_.mass[b] / p_.density[b];
   refresh_viscosity_coefficients();
   const PairInputs<dim> in = pair_inputs();
   max_mu_.assign(n, 0.0);
-  stress_power_.resize(n);
+  resize_keeping(stress_power_, n);
   const PairInputs<dim> others = bonds_.others(in);
   torn_.assign(n, 0);
   if (settings_.interface_pressure_contact) other_power_.assign(n, 0.0);
@@ -931,10 +931,10 @@ void Simulation<dim>::compute_forces() {
 template <int dim>
 void Simulation<dim>::prepare_force_inputs() {
   // sigma_b / rho_b^2 once per particle (ghosts included) instead of once per pair.
-  stress_over_rho2_.resize(p_.size());
-  pressure_over_rho2_.resize(p_.size());
+  resize_discarding(stress_over_rho2_, p_.size());
+  resize_discarding(pressure_over_rho2_, p_.size());
   const bool pressure_contact = settings_.interface_pressure_contact;
-  if (pressure_contact) contact_pressure_over_rho2_.resize(p_.size());
+  if (pressure_contact) resize_discarding(contact_pressure_over_rho2_, p_.size());
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) {
     const double inverse_rho2 = 1.0 / (p_.density[b] * p_.density[b]);
@@ -947,7 +947,7 @@ void Simulation<dim>::prepare_force_inputs() {
     }
   }
   if (settings_.momentum_correction) {
-    corrected_stress_over_rho2_.resize(p_.size());
+    resize_discarding(corrected_stress_over_rho2_, p_.size());
 #pragma omp parallel for
     for (std::size_t b = 0; b < p_.size(); ++b) {
       corrected_stress_over_rho2_[b] = stress_over_rho2_[b] * p_.kernel_correction[b].transpose();

@@ -268,6 +268,10 @@ class Simulation {
   /// Sorts the real particles by cell (locality) at the next rebuild of the neighbour
   /// candidates (a sort invalidates them); call between steps.
   void sort_by_cell();
+  /// The ghosts' constitutive histories from their particles (the steps refresh only what the
+  /// pair loops read): call between steps, before an output reads a neighbour's history (the
+  /// tracers' kernel averages). Collective.
+  void refresh_ghost_histories() { refresh_ghosts(GhostUpdate::history); }
 
   /// Wall time spent per part [s]: neighbour search, rates + forces, material update, other.
   struct Profile {

@@ -88,9 +88,9 @@ void BondNetwork<dim>::build(const Particles<dim>& p, const NeighbourSearch<dim>
     bond_offset_[a + 1] += bond_offset_[a];
     other_offset_[a + 1] += other_offset_[a];
   }
-  bonds_.resize(bond_offset_[n]);
-  other_neighbour_.resize(other_offset_[n]);
-  other_gradient_factor_.resize(other_offset_[n]);
+  resize_keeping(bonds_, bond_offset_[n]);
+  resize_keeping(other_neighbour_, other_offset_[n]);
+  resize_keeping(other_gradient_factor_, other_offset_[n]);
   correction_inverse_.assign(n, Tensor3::Identity());
   detached_.assign(n, 0);
   const double* volume = p.reference_volume.data();

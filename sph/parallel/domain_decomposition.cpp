@@ -24,17 +24,32 @@ void take(const char*& in, T& value) {
   in += sizeof(T);
 }
 
-/// The fields a remote ghost needs refreshed between rebuilds: what the neighbour selection and
-/// the pair loops read of a neighbour, and what has changed (mass, material, id are fixed). The
-/// bonds' fields only in a scene with bonds (without, they keep the values of the last full
-/// record, which no one reads: 153 of the 393 bytes of a state refresh).
+/// The fields of a remote ghost sent by its owner. `kinematics` and `state`: what has changed
+/// since the last refresh of what the neighbour selection and the pair loops read of a neighbour
+/// (mass, material, id are fixed). The bonds' fields only in a scene with bonds (without, they
+/// keep their zero values, which no one reads). `history`: the constitutive history, read of a
+/// neighbour only by the tracers' kernel averages (sph/scene_outputs.cpp), refreshed before they
+/// are taken (Simulation::refresh_ghost_histories). `everything`: the record a ghost is made
+/// from, both of the former and the fixed fields a neighbour is read for. Never sent: the
+/// rates, the pressure (the ghosts carry the stress), the velocity gradient, the surface load,
+/// the ghost source, the history (until it is asked for); without bonds the initial position.
+/// Of the 828 bytes of a particle's full record (migration) the rings' ghost records have 329.
 template <int dim, class F>
 void for_each_ghost_field(Particles<dim>& p, GhostUpdate changed, bool bonds, F&& f) {
+  if (changed == GhostUpdate::history) {
+    f(p.history);
+    return;
+  }
   if (changed != GhostUpdate::state) f(p.position), f(p.velocity), f(p.active);
   if (changed != GhostUpdate::kinematics) {
     f(p.density), f(p.smoothing_length), f(p.sound_speed), f(p.stress), f(p.artificial_stress);
     if (bonds) f(p.bond_reach), f(p.bonded), f(p.deformation_gradient), f(p.bond_stress);
     f(p.kernel_correction);
+  }
+  if (changed == GhostUpdate::everything) {
+    f(p.mass), f(p.material), f(p.role), f(p.id), f(p.fixed), f(p.reference_volume);
+    f(p.reference_smoothing_length);
+    if (bonds) f(p.initial_position);
   }
 }
 
@@ -225,13 +240,19 @@ void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double reac
       if (r != rank) ghost_sends_[r].push_back(static_cast<std::uint32_t>(a));
     }
   }
+  const std::size_t bytes = ghost_update_bytes(p, GhostUpdate::everything, bonds_);
+  const auto pack = [&](std::size_t a, std::vector<char>& out) {
+    for_each_ghost_field(p, GhostUpdate::everything, bonds_,
+                         [&](auto& field) { put(out, field[a]); });
+  };
   send_buffers_.assign(size, {});
   for (int r = 0; r < size; ++r) {
-    for (std::uint32_t a : ghost_sends_[r]) pack_record(p, a, send_buffers_[r]);
+    send_buffers_[r].reserve(ghost_sends_[r].size() * bytes);
+    for (std::uint32_t a : ghost_sends_[r]) pack(a, send_buffers_[r]);
     profile_.bytes_sent += static_cast<double>(send_buffers_[r].size());
   }
   ranks_.exchange(send_buffers_, receive_buffers_, false);
-  const std::size_t bytes = record_bytes(p);
+  std::vector<std::vector<char>>().swap(send_buffers_);  // before the ghosts' slots are added
   ghost_first_.assign(size, 0);
   ghost_count_.assign(size, 0);
   std::size_t slot = p.n_real;
@@ -246,9 +267,11 @@ void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double reac
     ghost_first_[r] = slot;
     const char* in = receive_buffers_[r].data();
     for (std::size_t k = 0; k < ghost_count_[r]; ++k, ++slot) {
-      unpack_record(p, slot, in);
+      for_each_ghost_field(p, GhostUpdate::everything, bonds_,
+                           [&](auto& field) { take(in, field[slot]); });
       p.ghost_source[slot] = -1;  // a copy of another rank's particle: no local source
     }
+    std::vector<char>().swap(receive_buffers_[r]);
   }
   release_buffers();
 }
@@ -286,7 +309,7 @@ double DomainDecomposition<dim>::send_to_remote_ghosts(
 
 template <int dim>
 void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
-  if (fresh_) {
+  if (fresh_ && changed != GhostUpdate::history) {  // the records hold the rest
     fresh_ = false;
     return;
   }

@@ -20,6 +20,11 @@ ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm with its charge extensions 
         - the 2-rank run repartitioned at least once;
         - the same first failure time (summary.json; earliest over the ranks);
         - fragments.csv identical byte for byte (masses exact: tolerance 0);
+        - tracers.csv identical byte for byte: each tracer is a kernel average over its
+          neighbours (sph/scene_outputs.cpp), in the canonical order, whose constitutive
+          histories the ghosts of the other rank carry only when refreshed for it (until
+          2026-12-24 they were those of the last rebuild: plastic strain and temperature
+          differed from 6 us on);
         - every history.csv column within 1e-9 of its largest magnitude (the ranks' partial
           sums of the diagnostics are added in another order: round-off at most);
         - ring mass = fragment masses + dust (mass conservation, to 1e-12 relative);
@@ -36,8 +41,8 @@ bonds: the same ring with total-Lagrangian steel (steel/sph/formulation, docs/sp
 slurm: the Slurm recipe (scripts/slurm/ring.sbatch, the script docs/sph.md gives) run with
       `mpirun -np 4` as its launcher on the ring case above (to 100 us), against a 1-rank run
       of the same: 4 ranks, the scene built rank by rank and the fragments found across four
-      regions (a component's smallest id crosses up to three cuts), so fragments.csv and
-      fragment_count.csv identical byte for byte, the same first failure time, ring mass =
+      regions (a component's smallest id crosses up to three cuts), so fragments.csv,
+      fragment_count.csv and tracers.csv identical byte for byte, the same first failure time, ring mass =
       fragments + dust, and the ring mass the annulus' exact rho0 pi (ro^2 - ri^2) h.
 sod:  the Sod shock tube (cases/verify_sod.prm, walls at both ends) at dx = 2.5e-3 m on 2 ranks
       against the exact Riemann solution (compare/exact_riemann.py, L1 errors as in
@@ -137,8 +142,9 @@ def ring(exe, source, work):
                         f"{s2['first_failure_time_s']} s on 2")
     if s1["n_fragments"] != s2["n_fragments"]:
         failures.append(f"fragment count {s1['n_fragments']} on 1 rank, {s2['n_fragments']} on 2")
-    if (one / "fragments.csv").read_bytes() != (two / "fragments.csv").read_bytes():
-        failures.append("fragments.csv differs between 1 and 2 ranks")
+    for name in ("fragments.csv", "tracers.csv"):
+        if (one / name).read_bytes() != (two / name).read_bytes():
+            failures.append(f"{name} differs between 1 and 2 ranks")
     check_mass_balance(two, s2, failures)
     compare_histories(one, two, failures)
     check_snapshots(one, two, s2["n_particles"], failures)
@@ -191,7 +197,7 @@ def slurm(exe, source, work):
         failures.append(f"the recipe ran {s4['ranks']} ranks, not 4")
     if s1["n_fragments"] < 2:
         failures.append(f"the ring did not break ({s1['n_fragments']} fragment): no test")
-    for name in ("fragments.csv", "fragment_count.csv"):
+    for name in ("fragments.csv", "fragment_count.csv", "tracers.csv"):
         if (one / name).read_bytes() != (four / name).read_bytes():
             failures.append(f"{name} differs between 1 and 4 ranks")
     if s1["first_failure_time_s"] != s4["first_failure_time_s"]:
