@@ -25,9 +25,11 @@ import math
 
 # Measured here (docs/sph.md, "Scaling model" gives the runs):
 RATE = 0.50e6           # particle-steps/s on one core: the 1:1 ring, 1 rank x 1 thread, to 30 us
-BYTES_PER_COPY = 480    # exchange bytes per copy per step: 289 B refreshed twice a step
-                        # (kinematics 49, state 240 without bonds) + an 828 B record at each
-                        # rebuild (every 3.5-5 steps); measured 449 B on the 10:1 ring, 2 ranks
+BYTES_PER_COPY = 380    # exchange bytes per copy per step: 289 B refreshed twice a step
+                        # (kinematics 49, state 240 without bonds) + a 327 B record at each
+                        # rebuild (every 3.5-5 steps); measured 401 B on the 10:1 ring, 4 ranks,
+                        # to 2 us (503 B with the 828 B full records before 2026-12-24; 449 B
+                        # then on 2 ranks: the model scales 480 by 401 / 503)
 PACKING = 5.8e9         # bytes/s packed and unpacked (exchange time outside MPI / bytes)
 HALO_FACTOR = 21.0      # G / n^(2/3): 6 faces x 3.45 layers (2 h_max + skin at the start;
                         # 5.5 layers once the products have doubled their h: factor 33)

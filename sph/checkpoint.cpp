@@ -19,8 +19,10 @@ namespace ringfrag::sph {
 
 template <int dim>
 void transfer(Archive& a, Particles<dim>& p) {
-  static_assert(sizeof(Particles<dim>) == 31 * sizeof(std::vector<double>) + sizeof(std::size_t),
-                "Particles changed: update transfer(Archive&, Particles&) in sph/checkpoint.cpp");
+  // (31 arrays, n_real and ghosts_carry_bonds, which the Simulation sets from its materials)
+  static_assert(
+      sizeof(Particles<dim>) == 31 * sizeof(std::vector<double>) + 2 * sizeof(std::size_t),
+      "Particles changed: update transfer(Archive&, Particles&) in sph/checkpoint.cpp");
   a.io(p.position);
   a.io(p.velocity);
   a.io(p.acceleration);
@@ -55,8 +57,7 @@ void transfer(Archive& a, Particles<dim>& p) {
   std::uint64_t n_real = p.n_real;
   a.io(n_real);
   p.n_real = n_real;
-  if (a.is_loading() &&
-      (p.n_real > p.size() || p.mass.size() != p.size() || p.surface_normal.size() != p.size())) {
+  if (a.is_loading() && !p.consistent()) {
     throw InputError("checkpoint: inconsistent particle arrays");
   }
 }

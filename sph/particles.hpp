@@ -81,6 +81,11 @@ struct Particles {
   std::vector<Tensor3> kernel_correction;
 
   std::size_t n_real = 0;
+  /// Whether the ghosts carry the bonds' F, P K^-T and initial positions (a scene with
+  /// total-Lagrangian materials); set before the first ghost is made.
+  bool ghosts_carry_bonds = true;
+  /// Real particles and ghosts. The real particles' own arrays (for_each_own_field) have n_real
+  /// entries, every other array size().
   std::size_t size() const { return position.size(); }
 
   /// Appends one real particle with zeroed rates (ghosts must be removed first).
@@ -122,19 +127,35 @@ struct Particles {
   }
 
   /// Drops the ghosts (entries beyond n_real).
-  void remove_ghosts() { resize(n_real); }
+  void remove_ghosts() {
+    for_each_ghost_field([this](auto& field) { field.resize(n_real); });
+  }
 
-  /// Appends a copy of real particle i as a ghost (the caller then transforms it).
+  /// Appends `count` ghost slots: zero entries (Eigen's set to zero) in the arrays ghosts have.
+  void add_ghost_slots(std::size_t count) {
+    const std::size_t old = size(), n = old + count;
+    for_each_ghost_field([n, old](auto& field) {
+      resize_keeping(field, n);
+      using T = typename std::remove_reference_t<decltype(field)>::value_type;
+      if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+        for (std::size_t i = old; i < n; ++i) field[i].setZero();  // Eigen leaves them undefined
+      }
+    });
+  }
+
+  /// Appends a copy of particle i (real or a ghost) as a ghost (the caller then transforms it).
   std::size_t add_ghost(std::size_t i) {
     const std::size_t g = size();
-    resize(g + 1);
+    add_ghost_slots(1);
     copy(i, g);
     ghost_source[g] = static_cast<int>(i);
     return g;
   }
 
-  /// Copies every field of particle `from` into slot `to`.
-  void copy(std::size_t from, std::size_t to) { copy_from(*this, from, to); }
+  /// Copies the fields a ghost has (for_each_ghost_field) of particle `from` into slot `to`.
+  void copy(std::size_t from, std::size_t to) {
+    for_each_ghost_field([from, to](auto& field) { field[to] = field[from]; });
+  }
 
   /// Reorders the real particles: new slot k holds old particle order[k] (cell sorting,
   /// migration). One field at a time through a scratch copy of its reordered entries, back into
@@ -151,69 +172,64 @@ struct Particles {
     n_real = order.size();
   }
 
-  /// New entries are value-initialised, Eigen's set to zero (a remote ghost's record leaves some
-  /// fields unsent).
+  /// Resizes every array to n real particles (no ghosts may be present). New entries are
+  /// value-initialised, Eigen's set to zero.
   void resize(std::size_t n) {
     const std::size_t old = size();
-    for_each_field([n, old](auto& field) {
+    for_each_field([n](auto& field) {
+      const std::size_t before = field.size();
       resize_keeping(field, n);
       using T = typename std::remove_reference_t<decltype(field)>::value_type;
       if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
-        for (std::size_t i = old; i < n; ++i) field[i].setZero();  // Eigen leaves them undefined
+        for (std::size_t i = before; i < n; ++i) field[i].setZero();  // Eigen leaves them undefined
       }
     });
     for (std::size_t i = old; i < n; ++i) ghost_source[i] = -1;  // new entries are not ghosts
   }
 
+  /// Whether every array has its size: for_each_own_field's n_real, the others size().
+  bool consistent() const {
+    bool ok = n_real <= size();
+    auto& self = const_cast<Particles&>(*this);
+    self.for_each_ghost_field([&](auto& field) { ok = ok && field.size() == size(); });
+    self.for_each_own_field([&](auto& field) { ok = ok && field.size() == n_real; });
+    return ok;
+  }
+
   /// Calls f(field) for every per-particle array (the same order on every process: particle
-  /// records for migration and ghost exchange between ranks are packed in this order).
+  /// records for migration between ranks are packed in this order).
   template <class F>
   void for_each_field(F&& f) {
-    f(position), f(velocity), f(acceleration), f(mass), f(density), f(density_rate);
-    f(specific_energy), f(energy_rate), f(smoothing_length), f(pressure), f(sound_speed);
-    f(stress), f(artificial_stress), f(velocity_gradient), f(history), f(material), f(role);
-    f(id), f(active), f(fixed), f(ghost_source), f(surface_area), f(surface_normal);
-    f(initial_position), f(reference_volume), f(reference_smoothing_length), f(bond_reach);
-    f(bonded), f(deformation_gradient), f(bond_stress), f(kernel_correction);
+    for_each_ghost_field(f);
+    for_each_own_field(f);
+  }
+
+  /// The arrays ghosts have too: what a neighbour is read for (sph/parallel, the pair loops),
+  /// and the identity and flags.
+  template <class F>
+  void for_each_ghost_field(F&& f) {
+    f(position), f(velocity), f(mass), f(density), f(smoothing_length), f(sound_speed);
+    f(stress), f(artificial_stress), f(material), f(role), f(id), f(active);
+    f(fixed), f(ghost_source), f(surface_area), f(reference_volume);
+    f(reference_smoothing_length), f(bond_reach), f(bonded), f(kernel_correction);
+    if (ghosts_carry_bonds) f(initial_position), f(deformation_gradient), f(bond_stress);
+  }
+
+  /// The arrays of the real particles only (n_real entries): their rates, pressure, velocity
+  /// gradient, constitutive history and surface normal, read of the particle itself only (the
+  /// tracers take their neighbours' history from Simulation::neighbour_histories); without bonds
+  /// also the bonds' fields and the initial position. A ghost of the 1:1 or 10:1 ring without
+  /// them holds 480 bytes less (issue 18: a rank's ghosts are a third of its particles at 4
+  /// ranks).
+  template <class F>
+  void for_each_own_field(F&& f) {
+    f(acceleration), f(density_rate), f(specific_energy), f(energy_rate), f(pressure);
+    f(velocity_gradient), f(history), f(surface_normal);
+    if (!ghosts_carry_bonds) f(initial_position), f(deformation_gradient), f(bond_stress);
   }
 
   /// How far the neighbour search reaches for particle i: h, or further for a stretched bond.
   double search_radius(std::size_t i) const { return std::max(smoothing_length[i], bond_reach[i]); }
-
- private:
-  void copy_from(const Particles<dim>& other, std::size_t from, std::size_t to) {
-    position[to] = other.position[from];
-    velocity[to] = other.velocity[from];
-    acceleration[to] = other.acceleration[from];
-    mass[to] = other.mass[from];
-    density[to] = other.density[from];
-    density_rate[to] = other.density_rate[from];
-    specific_energy[to] = other.specific_energy[from];
-    energy_rate[to] = other.energy_rate[from];
-    smoothing_length[to] = other.smoothing_length[from];
-    pressure[to] = other.pressure[from];
-    sound_speed[to] = other.sound_speed[from];
-    stress[to] = other.stress[from];
-    artificial_stress[to] = other.artificial_stress[from];
-    velocity_gradient[to] = other.velocity_gradient[from];
-    history[to] = other.history[from];
-    material[to] = other.material[from];
-    role[to] = other.role[from];
-    id[to] = other.id[from];
-    active[to] = other.active[from];
-    fixed[to] = other.fixed[from];
-    ghost_source[to] = other.ghost_source[from];
-    surface_area[to] = other.surface_area[from];
-    surface_normal[to] = other.surface_normal[from];
-    initial_position[to] = other.initial_position[from];
-    reference_volume[to] = other.reference_volume[from];
-    reference_smoothing_length[to] = other.reference_smoothing_length[from];
-    bond_reach[to] = other.bond_reach[from];
-    bonded[to] = other.bonded[from];
-    deformation_gradient[to] = other.deformation_gradient[from];
-    bond_stress[to] = other.bond_stress[from];
-    kernel_correction[to] = other.kernel_correction[from];
-  }
 };
 
 }  // namespace ringfrag::sph

@@ -210,7 +210,6 @@ void SphRun<dim>::start_outputs() {
     load_checkpoint<dim>(
         options_.restart_file, identity_, *sim_, [&](Archive& a) { transfer(a); }, ranks_);
   } else {
-    sim_->refresh_ghost_histories();
     for (auto& o : outputs_) o->start(*sim_);
     snapshot(*sim_, outputs_);
     next_history_ = history_interval_;
@@ -237,7 +236,6 @@ int SphRun<dim>::advance() {
   if (sort_interval_ > 0 && sim.steps() % sort_interval_ == 0) sim.sort_by_cell();
   for (auto& o : outputs_) o->after_step(sim);
   if (sim.time() >= next_history_ * (1 - 1e-12)) {
-    sim.refresh_ghost_histories();
     for (auto& o : outputs_) o->at_history_time(sim);
     next_history_ += history_interval_;
   }

@@ -1,6 +1,7 @@
 #include "sph/scene_outputs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -177,11 +178,12 @@ class TracerOutput : public Output<3> {
   }
   void at_history_time(const Simulation<3>& sim) override {
     const Particles<3>& p = sim.particles();
+    const std::vector<std::array<double, 3>> histories = sim.neighbour_histories();
     std::vector<double> fields(kTracers * TracerState::kFields, 0.0);
     for (std::size_t a = 0; a < p.n_real; ++a) {
       for (int t = 0; t < kTracers; ++t) {
         if (p.id[a] != ids_[t] || !p.active[a]) continue;
-        const std::array<double, TracerState::kFields> f = state_around(sim, a).fields();
+        const std::array<double, TracerState::kFields> f = state_around(sim, histories, a).fields();
         std::copy(f.begin(), f.end(), fields.begin() + t * TracerState::kFields);
       }
     }
@@ -200,8 +202,11 @@ class TracerOutput : public Output<3> {
   /// The SPH field at tracer particle a (Shepard-normalised kernel average over a and its ring
   /// neighbours, sum V_b f_b W_ab / sum V_b W_ab): a single particle's stress is noisy
   /// (neighbouring particles of the 1:1 ring differ by 1-3 GPa at mid-wall), the field is what an
-  /// FE point compares with. The stress is projected on a's radial and hoop directions.
-  static TracerState state_around(const Simulation<3>& sim, std::size_t a) {
+  /// FE point compares with. The stress is projected on a's radial and hoop directions;
+  /// `histories` are Simulation::neighbour_histories().
+  static TracerState state_around(const Simulation<3>& sim,
+                                  const std::vector<std::array<double, 3>>& histories,
+                                  std::size_t a) {
     const Particles<3>& p = sim.particles();
     const Kernel<3> kernel(sim.settings().kernel);
     const NeighbourSearch<3>& search = sim.neighbours();
@@ -214,9 +219,12 @@ class TracerOutput : public Output<3> {
       const double w =
           p.mass[b] / p.density[b] *
           kernel.value(distance, 0.5 * (p.smoothing_length[a] + p.smoothing_length[b]));
-      const double values[6] = {
-          hoop.dot(p.stress[b] * hoop), radial.dot(p.stress[b] * radial), p.stress[b](2, 2),
-          p.history[b].plastic_strain,  p.history[b].temperature,         p.history[b].damage};
+      const double values[6] = {hoop.dot(p.stress[b] * hoop),
+                                radial.dot(p.stress[b] * radial),
+                                p.stress[b](2, 2),
+                                histories[b][0],
+                                histories[b][1],
+                                histories[b][2]};
       for (int k = 0; k < 6; ++k) sums[k] += w * values[k];
       weight_sum += w;
     };

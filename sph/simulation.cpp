@@ -77,6 +77,7 @@ Simulation<dim>::Simulation(Particles<dim> particles,
     }
     has_bonds_ = true;
   }
+  p_.ghosts_carry_bonds = has_bonds_;
   for (const MaterialNumerics& n : numerics_) {
     crack_cut_radius_.push_back(n.crack_cut_radius);
     has_cuts_ = has_cuts_ || n.crack_cut_radius > 0;
@@ -97,7 +98,6 @@ void Simulation<dim>::distribute(DomainDecomposition<dim>* decomposition) {
         "uses them; run this case on one rank)");
   }
   decomposition_ = decomposition;
-  if (decomposition_) decomposition_->refresh_bond_fields(has_bonds_);
 }
 
 template <int dim>
@@ -447,6 +447,20 @@ void Simulation<dim>::refresh_ghosts(GhostUpdate changed) {
     p_.kernel_correction[g] = q * p_.kernel_correction[s] * q.transpose();
     p_.surface_area[g] = 0;
   }
+}
+
+template <int dim>
+std::vector<std::array<double, 3>> Simulation<dim>::neighbour_histories() const {
+  std::vector<std::array<double, 3>> values(p_.size(), {0, 0, 0});
+  for (std::size_t a = 0; a < p_.n_real; ++a) {
+    const MaterialState& h = p_.history[a];
+    values[a] = {h.plastic_strain, h.temperature, h.damage};
+  }
+  if (decomposition_) decomposition_->copy_to_remote_ghosts(values);
+  for (std::size_t g = first_boundary_ghost(); g < p_.size(); ++g) {
+    values[g] = values[static_cast<std::size_t>(p_.ghost_source[g])];  // a real or remote one
+  }
+  return values;
 }
 
 template <int dim>

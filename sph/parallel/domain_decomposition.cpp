@@ -1,6 +1,7 @@
 #include "sph/parallel/domain_decomposition.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstring>
 #include <type_traits>
@@ -26,20 +27,16 @@ void take(const char*& in, T& value) {
 
 /// The fields of a remote ghost sent by its owner. `kinematics` and `state`: what has changed
 /// since the last refresh of what the neighbour selection and the pair loops read of a neighbour
-/// (mass, material, id are fixed). The bonds' fields only in a scene with bonds (without, they
-/// keep their zero values, which no one reads). `history`: the constitutive history, read of a
-/// neighbour only by the tracers' kernel averages (sph/scene_outputs.cpp), refreshed before they
-/// are taken (Simulation::refresh_ghost_histories). `everything`: the record a ghost is made
-/// from, both of the former and the fixed fields a neighbour is read for. Never sent: the
-/// rates, the pressure (the ghosts carry the stress), the velocity gradient, the surface load,
-/// the ghost source, the history (until it is asked for); without bonds the initial position.
-/// Of the 828 bytes of a particle's full record (migration) the rings' ghost records have 329.
+/// (mass, material, id are fixed). The bonds' fields only in a scene with bonds
+/// (Particles::ghosts_carry_bonds; without, the ghosts do not have them). `everything`: the
+/// record a ghost is made from, both of the former and the fixed fields a neighbour is read for.
+/// A ghost has no rates, pressure (it carries the stress), velocity gradient, constitutive
+/// history or surface normal (Particles::for_each_own_field), and its surface area and ghost
+/// source are not sent. Of the 828 bytes of a particle's full record (migration) the rings'
+/// ghost records have 327.
 template <int dim, class F>
-void for_each_ghost_field(Particles<dim>& p, GhostUpdate changed, bool bonds, F&& f) {
-  if (changed == GhostUpdate::history) {
-    f(p.history);
-    return;
-  }
+void for_each_sent_field(Particles<dim>& p, GhostUpdate changed, F&& f) {
+  const bool bonds = p.ghosts_carry_bonds;
   if (changed != GhostUpdate::state) f(p.position), f(p.velocity), f(p.active);
   if (changed != GhostUpdate::kinematics) {
     f(p.density), f(p.smoothing_length), f(p.sound_speed), f(p.stress), f(p.artificial_stress);
@@ -74,9 +71,9 @@ std::size_t record_bytes(Particles<dim>& p) {
 }
 
 template <int dim>
-std::size_t ghost_update_bytes(Particles<dim>& p, GhostUpdate changed, bool bonds) {
+std::size_t ghost_update_bytes(Particles<dim>& p, GhostUpdate changed) {
   std::size_t bytes = 0;
-  for_each_ghost_field(p, changed, bonds, [&](auto& field) {
+  for_each_sent_field(p, changed, [&](auto& field) {
     bytes += sizeof(typename std::remove_reference_t<decltype(field)>::value_type);
   });
   return bytes;
@@ -240,10 +237,9 @@ void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double reac
       if (r != rank) ghost_sends_[r].push_back(static_cast<std::uint32_t>(a));
     }
   }
-  const std::size_t bytes = ghost_update_bytes(p, GhostUpdate::everything, bonds_);
+  const std::size_t bytes = ghost_update_bytes(p, GhostUpdate::everything);
   const auto pack = [&](std::size_t a, std::vector<char>& out) {
-    for_each_ghost_field(p, GhostUpdate::everything, bonds_,
-                         [&](auto& field) { put(out, field[a]); });
+    for_each_sent_field(p, GhostUpdate::everything, [&](auto& field) { put(out, field[a]); });
   };
   send_buffers_.assign(size, {});
   for (int r = 0; r < size; ++r) {
@@ -262,13 +258,12 @@ void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double reac
   remote_count_ = 0;
   for (int r = 0; r < size; ++r) remote_count_ += ghost_count_[r];
   profile_.remote_ghosts = static_cast<double>(remote_count_);
-  p.resize(p.n_real + remote_count_);
+  p.add_ghost_slots(remote_count_);
   for (int r = 0; r < size; ++r) {
     ghost_first_[r] = slot;
     const char* in = receive_buffers_[r].data();
     for (std::size_t k = 0; k < ghost_count_[r]; ++k, ++slot) {
-      for_each_ghost_field(p, GhostUpdate::everything, bonds_,
-                           [&](auto& field) { take(in, field[slot]); });
+      for_each_sent_field(p, GhostUpdate::everything, [&](auto& field) { take(in, field[slot]); });
       p.ghost_source[slot] = -1;  // a copy of another rank's particle: no local source
     }
     std::vector<char>().swap(receive_buffers_[r]);
@@ -309,18 +304,18 @@ double DomainDecomposition<dim>::send_to_remote_ghosts(
 
 template <int dim>
 void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
-  if (fresh_ && changed != GhostUpdate::history) {  // the records hold the rest
+  if (fresh_) {
     fresh_ = false;
     return;
   }
   const auto start = Clock::now();
   profile_.bytes_sent += send_to_remote_ghosts(
-      ghost_update_bytes(p, changed, bonds_),
+      ghost_update_bytes(p, changed),
       [&](std::size_t a, std::vector<char>& out) {
-        for_each_ghost_field(p, changed, bonds_, [&](auto& field) { put(out, field[a]); });
+        for_each_sent_field(p, changed, [&](auto& field) { put(out, field[a]); });
       },
       [&](std::size_t g, const char*& in) {
-        for_each_ghost_field(p, changed, bonds_, [&](auto& field) { take(in, field[g]); });
+        for_each_sent_field(p, changed, [&](auto& field) { take(in, field[g]); });
       },
       send_buffers_, receive_buffers_);
   ++profile_.refreshes;
@@ -328,11 +323,23 @@ void DomainDecomposition<dim>::refresh(Particles<dim>& p, GhostUpdate changed) {
 }
 
 template <int dim>
-void DomainDecomposition<dim>::copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const {
+template <class T>
+void DomainDecomposition<dim>::copy_values_to_remote_ghosts(std::vector<T>& values) const {
   std::vector<std::vector<char>> send, received;
   send_to_remote_ghosts(
-      sizeof(std::uint64_t), [&](std::size_t a, std::vector<char>& out) { put(out, values[a]); },
+      sizeof(T), [&](std::size_t a, std::vector<char>& out) { put(out, values[a]); },
       [&](std::size_t g, const char*& in) { take(in, values[g]); }, send, received);
+}
+
+template <int dim>
+void DomainDecomposition<dim>::copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const {
+  copy_values_to_remote_ghosts(values);
+}
+
+template <int dim>
+void DomainDecomposition<dim>::copy_to_remote_ghosts(
+    std::vector<std::array<double, 3>>& values) const {
+  copy_values_to_remote_ghosts(values);
 }
 
 template class DomainDecomposition<1>;

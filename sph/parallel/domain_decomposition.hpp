@@ -11,9 +11,10 @@
 //      plus the Simulation's per-particle values passed as `carried`);
 //   3. remote ghosts: every active particle b whose box x_b +- (r_b + reach) meets another rank's
 //      region (r_b its search radius, max(h_b, bond reach)) is
-//      copied to that rank, where it is appended after the real particles, at
-//      [n_real, n_real + remote_ghosts()), before the boundary ghosts (walls), which the
-//      Simulation then makes from the real and the remote particles alike.
+//      copied to that rank (the fields a neighbour is read for, not the full record), where it is
+//      appended after the real particles, at [n_real, n_real + remote_ghosts()), before the
+//      boundary ghosts (walls), which the Simulation then makes from the real and the remote
+//      particles alike.
 // Between rebuilds refresh() (called where the Simulation refreshes its boundary ghosts:
 // after the drift, and after the material update) sends the owners' current kinematics, or
 // state, to the same remote ghosts. The reach is r_max + skin (r_max the largest search radius
@@ -22,6 +23,7 @@
 // the ghosts needed) stay fixed until the next build.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -78,12 +80,10 @@ class DomainDecomposition {
 
   /// Copies `values` of the real particles (one per particle slot, ghosts included) to this
   /// rank's copies of other ranks' particles, from their owners; the lists are those of the last
-  /// redistribute. Collective. (Values the ghost refresh does not carry: fragment labels.)
+  /// redistribute. Collective. (Values the ghost refresh does not carry: fragment labels, the
+  /// tracers' neighbour histories.)
   void copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const;
-
-  /// Whether the scene has bonds (total-Lagrangian materials), whose fields the refreshes then
-  /// carry; default true (every field).
-  void refresh_bond_fields(bool bonds) { bonds_ = bonds; }
+  void copy_to_remote_ghosts(std::vector<std::array<double, 3>>& values) const;
 
   std::size_t remote_ghosts() const { return remote_count_; }
   const Ranks& ranks() const { return ranks_; }
@@ -98,6 +98,8 @@ class DomainDecomposition {
   void migrate(Particles<dim>& p, const std::vector<std::vector<double>*>& carried);
   void make_remote_ghosts(Particles<dim>& p, double reach);
   void release_buffers();
+  template <class T>
+  void copy_values_to_remote_ghosts(std::vector<T>& values) const;
   /// Sends `bytes` per remote ghost along the lists of the last redistribute: pack(a, out) for
   /// each local particle a another rank holds a copy of, unpack(g, in) for each copy g here.
   /// Returns the bytes this rank sent.
@@ -115,7 +117,6 @@ class DomainDecomposition {
   std::vector<std::size_t> ghost_count_;  ///< per rank: number of its remote ghosts here
   std::size_t remote_count_ = 0;
   bool fresh_ = false;
-  bool bonds_ = true;
   ExchangeProfile profile_;
 };
 

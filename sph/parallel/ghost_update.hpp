@@ -9,7 +9,6 @@ enum class GhostUpdate {
   kinematics,  ///< after kick, drift, wrap and removal: position, velocity, active flag
   state,       ///< after the material update: density, h, sound speed, stress, R
   everything,  ///< ghosts just made
-  history,     ///< before an output reads the neighbours' constitutive history (tracers)
 };
 
 }  // namespace ringfrag::sph
