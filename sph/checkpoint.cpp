@@ -69,17 +69,27 @@ void NeighbourSearch<dim>::transfer(Archive& a) {
   // (the selected lists; sized here).
   a.io(skin_);
   a.io(offset_);
-  a.io(candidates_);
+  // The candidate lists chunk by chunk (no second copy of them for the moment of the write).
+  if (a.is_loading()) {
+    if (offset_.empty()) throw InputError("checkpoint: inconsistent neighbour candidate lists");
+    chunk_candidates_.assign((offset_.size() - 1 + kChunk - 1) / kChunk, {});
+  }
+  for (std::vector<std::uint32_t>& chunk : chunk_candidates_) a.io(chunk);
   a.io(built_position_);
   a.io(built_smoothing_);
   a.io(sorted_);
   a.io(selection_smoothing_);  // the last selection's h, which a restart repeats
   a.io(kernel_smoothing_);
   if (a.is_loading()) {
-    if (offset_.empty() || offset_.back() != candidates_.size()) {
-      throw InputError("checkpoint: inconsistent neighbour candidate lists");
+    const std::size_t n = offset_.size() - 1;
+    for (std::size_t chunk = 0; chunk < chunk_candidates_.size(); ++chunk) {
+      const std::size_t entries =
+          offset_[std::min(n, (chunk + 1) * kChunk)] - offset_[chunk * kChunk];
+      if (chunk_candidates_[chunk].size() != entries) {
+        throw InputError("checkpoint: inconsistent neighbour candidate lists");
+      }
     }
-    neighbours_.assign(candidates_.size(), 0);
+    neighbours_.assign(offset_.back(), 0);
     end_.assign(offset_.begin(), offset_.end() - 1);
   }
 }

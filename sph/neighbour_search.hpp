@@ -81,9 +81,9 @@ class NeighbourSearch {
   }
 
   /// Rebuilds the candidate lists of the real particles of `p` (ghosts are candidates too).
-  /// The particles are cut into fixed chunks, each scanned into its own buffer by whichever
-  /// thread is free (a busy core does not hold up the other), and the buffers are joined in
-  /// chunk order, so the lists are the same for any thread count. The cells are sized for the
+  /// The particles are cut into fixed chunks, each scanned into its own array by whichever
+  /// thread is free (a busy core does not hold up the other); the lists stay in those arrays,
+  /// in chunk order, so they are the same for any thread count. The cells are sized for the
   /// largest h of `p`, or for `h_max` if larger (a distributed run passes the global one).
   void build_candidates(const Particles<dim>& p, double skin, double h_max = 0) {
     skin_ = skin;
@@ -91,31 +91,20 @@ class NeighbourSearch {
     const std::size_t n = p.n_real;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
     offset_.assign(n + 1, 0);
-    if (buffers_.size() < chunks) buffers_.resize(chunks);
-    used_.resize(chunks, 0);
-    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {  // the last build's size and 5 %
-      buffers_[chunk].resize(used_[chunk] + used_[chunk] / 20 + 1024);
-      used_[chunk] = 0;
-    }
+    chunk_candidates_.resize(chunks);
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+      std::vector<std::uint32_t>& out = chunk_candidates_[chunk];
       std::size_t used = 0;
       for (std::size_t a = chunk * kChunk; a < std::min(n, (chunk + 1) * kChunk); ++a) {
         const std::size_t before = used;
-        if (p.active[a]) used = append_candidates(p, a, buffers_[chunk], used);
+        if (p.active[a]) used = append_candidates(p, a, out, used);
         offset_[a + 1] = used - before;
       }
-      used_[chunk] = used;
+      out.resize(used);
     }
     for (std::size_t a = 0; a < n; ++a) offset_[a + 1] += offset_[a];
-    resize_discarding(candidates_, offset_[n]);
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
-      std::copy_n(buffers_[chunk].begin(), used_[chunk],
-                  candidates_.begin() + offset_[chunk * kChunk]);
-      std::vector<std::uint32_t>().swap(buffers_[chunk]);  // (below)
-    }
-    resize_discarding(neighbours_, candidates_.size());
+    resize_discarding(neighbours_, offset_[n]);
     end_.assign(offset_.begin(), offset_.end() - 1);
     built_position_.assign(p.position.begin(), p.position.begin() + n);
     resize_discarding(built_smoothing_, n);
@@ -190,10 +179,12 @@ class NeighbourSearch {
   }
 
   std::size_t begin(std::size_t a) const { return offset_[a]; }
-  /// The candidates of a: entries [candidates_begin(a), candidates_end(a)) of candidate().
-  std::size_t candidates_begin(std::size_t a) const { return offset_[a]; }
-  std::size_t candidates_end(std::size_t a) const { return offset_[a + 1]; }
-  std::uint32_t candidate(std::size_t c) const { return candidates_[c]; }
+  /// The candidates of real particle a: candidate_count(a) entries from candidates_of(a) on.
+  const std::uint32_t* candidates_of(std::size_t a) const {
+    const std::size_t chunk = a / kChunk;
+    return chunk_candidates_[chunk].data() + (offset_[a] - offset_[chunk * kChunk]);
+  }
+  std::size_t candidate_count(std::size_t a) const { return offset_[a + 1] - offset_[a]; }
   std::size_t end(std::size_t a) const { return end_[a]; }
   std::uint32_t operator[](std::size_t k) const { return neighbours_[k]; }
   const std::uint32_t* neighbour_data() const { return neighbours_.data(); }
@@ -236,11 +227,12 @@ class NeighbourSearch {
     double xa[dim];
     for (int d = 0; d < dim; ++d) xa[d] = x[dim * a + d];
     const double ha = h[a], ka = kh[a];
-    std::size_t c = offset_[a], k = offset_[a];
-    const std::size_t end = offset_[a + 1];
+    const std::uint32_t* candidate = candidates_of(a);
+    std::size_t c = 0, k = offset_[a];
+    const std::size_t end = candidate_count(a);
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     for (; c + 8 <= end; c += 8) {
-      const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&candidates_[c]));
+      const __m256i b = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&candidate[c]));
       const __m256i row = _mm256_mullo_epi32(b, _mm256_set1_epi32(dim));
       const __m512d zero = _mm512_setzero_pd();  // (the unmasked gather warns in GCC 12)
       __m512d r2 = zero;
@@ -266,7 +258,7 @@ class NeighbourSearch {
     }
 #endif
     for (; c < end; ++c) {
-      const std::uint32_t b = candidates_[c];
+      const std::uint32_t b = candidate[c];
       const double r2 = squared_distance<dim>(xa, &x[dim * b]);
       const double support = ha + h[b];  // 2 h_ab
       neighbours_[k] = b;
@@ -384,7 +376,7 @@ class NeighbourSearch {
         if (dim > 1) row += count_[0] * j;
         if (dim > 2) row += count_[0] * count_[1] * k;
         const std::uint32_t begin = cell_start_[row + lo[0]], end = cell_start_[row + hi[0] + 1];
-        if (out.size() < used + (end - begin)) out.resize(used + used / 4 + (end - begin) + 1024);
+        if (out.size() < used + (end - begin)) out.resize(used + used / 16 + (end - begin) + 1024);
         used =
             append_in_range(xa, reach, static_cast<std::uint32_t>(a), begin, end, out.data(), used);
       }
@@ -439,19 +431,22 @@ class NeighbourSearch {
   std::vector<std::uint32_t> cell_start_, cell_of_, sorted_;
   std::array<std::vector<double>, dim> sorted_coordinate_;  ///< per axis, in cell order
   std::vector<double> sorted_smoothing_;                    ///< search radius in cell order
-  std::vector<std::size_t> offset_;  ///< candidates of a: [offset_[a], offset_[a+1])
-  std::vector<std::size_t> end_;     ///< neighbours of a: [offset_[a], end_[a])
-  std::vector<std::uint32_t> candidates_, neighbours_;
+  std::vector<std::size_t> offset_;        ///< candidates of a: [offset_[a], offset_[a+1])
+  std::vector<std::size_t> end_;           ///< neighbours of a: [offset_[a], end_[a])
+  std::vector<std::uint32_t> neighbours_;  ///< selected: [offset_[a], end_[a]) of a
   /// The search radius (Particles::search_radius), or -inf for removed particles (select)
   std::vector<double> selection_smoothing_;
   std::vector<double> kernel_smoothing_;  ///< h (select: h_ab of the kept pairs)
   std::vector<Vec<dim>> built_position_;  ///< real particles at the last build
   std::vector<double> built_smoothing_;
-  /// Per chunk, during a build only, sized by the chunk's candidates at the last build plus 5 %:
-  /// kept between builds they held a second copy of the candidates with up to twice their size
-  /// in slack, a fifth of a ring run's memory (docs/sph.md, "Distributed runs": Memory).
-  std::vector<std::vector<std::uint32_t>> buffers_;
-  std::vector<std::size_t> used_;  ///< entries of buffers_ in use
+  /// The candidate lists, per chunk of kChunk real particles: those of a are
+  /// [offset_[a], offset_[a+1]) less the chunk's first offset. Each array keeps its capacity
+  /// between builds, so a build writes into memory already resident: until 2026-12-24 the
+  /// chunks' arrays were copied into one list and freed, a second copy of every list at each
+  /// build (the peak of a run's memory), and malloc gave them back to the system or not by the
+  /// layout of the heap (at worst a page fault per 4 kB written at every build: 11 % of a 1:1
+  /// ring run).
+  std::vector<std::vector<std::uint32_t>> chunk_candidates_;
 };
 
 }  // namespace ringfrag::sph

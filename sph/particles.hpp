@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -158,15 +159,35 @@ struct Particles {
   }
 
   /// Reorders the real particles: new slot k holds old particle order[k] (cell sorting,
-  /// migration). One field at a time through a scratch copy of its reordered entries, back into
-  /// the field's own array: a copy of the whole set would double the particles' memory for the
-  /// moment, and a new array for each field would leave the ghosts appended next to fault in
-  /// fresh pages (every rebuild of a distributed run migrates).
+  /// migration), in place, no ghosts present. An ascending `order` (migration and the first
+  /// partition keep a subset in its order) compacts each field forward; any other must be a
+  /// permutation of all n_real particles (the cell sort) and is applied by following its
+  /// cycles. No field is copied: a copy of the whole set would double the particles' memory for
+  /// the moment, and a new array for each field would leave the ghosts appended next to fault
+  /// in fresh pages (every rebuild of a distributed run migrates).
   void permute(const std::vector<std::size_t>& order) {
-    for_each_field([&order](auto& field) {
-      std::remove_reference_t<decltype(field)> sorted(order.size());
-      for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
-      std::copy(sorted.begin(), sorted.end(), field.begin());
+    const bool ascending = std::is_sorted(order.begin(), order.end());
+    if (!ascending && order.size() != n_real) {
+      throw std::invalid_argument("Particles::permute: a reordering must keep every particle");
+    }
+    std::vector<std::uint8_t> placed(ascending ? 0 : order.size());
+    for_each_field([&](auto& field) {
+      if (ascending) {
+        for (std::size_t k = 0; k < order.size(); ++k) field[k] = field[order[k]];  // order[k] >= k
+      } else {
+        std::fill(placed.begin(), placed.end(), 0);
+        for (std::size_t start = 0; start < order.size(); ++start) {
+          if (placed[start]) continue;
+          const auto first = field[start];
+          std::size_t k = start;
+          for (; order[k] != start; k = order[k]) {
+            field[k] = field[order[k]];
+            placed[k] = 1;
+          }
+          field[k] = first;
+          placed[k] = 1;
+        }
+      }
       field.resize(order.size());
     });
     n_real = order.size();

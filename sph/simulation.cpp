@@ -341,7 +341,7 @@ void Simulation<dim>::rebuild_neighbours() {
   if (decomposition_) {
     for (std::size_t a = 0; a < p_.n_real; ++a) {
       // (the candidates: the selection, and so end(a), comes later in the step)
-      const double candidates = search_.candidates_end(a) - search_.candidates_begin(a);
+      const double candidates = static_cast<double>(search_.candidate_count(a));
       cost_[a] = 1.0 + candidates * (materials_[p_.material[a]]->hardening()
                                          ? settings_.strength_cost_weight
                                          : 1.0);
@@ -358,8 +358,9 @@ void Simulation<dim>::flag_uniform_fluids() {
     const int material = p_.material[a];
     if (materials_[material]->hardening() || numerics_[material].artificial_stress > 0) continue;
     bool uniform = true;
-    for (std::size_t c = search_.candidates_begin(a); c < search_.candidates_end(a); ++c) {
-      const std::size_t b = search_.candidate(c);
+    const std::uint32_t* candidate = search_.candidates_of(a);
+    for (std::size_t c = 0; c < search_.candidate_count(a); ++c) {
+      const std::size_t b = candidate[c];
       uniform = uniform && p_.material[b] == material;
     }
     uniform_fluid_[a] = uniform;

@@ -59,8 +59,9 @@ Components join_own(const Particles<dim>& p, const NeighbourSearch<dim>& search,
   std::iota(c.parent.begin(), c.parent.end(), 0);
   for (std::size_t a = 0; a < slots.real; ++a) {
     if (!intact_ring(p, a)) continue;
-    for (std::size_t k = search.candidates_begin(a); k < search.candidates_end(a); ++k) {
-      const std::size_t b = search.candidate(k);
+    const std::uint32_t* candidate = search.candidates_of(a);
+    for (std::size_t k = 0; k < search.candidate_count(a); ++k) {
+      const std::size_t b = candidate[k];
       const long s = b < slots.boundary ? static_cast<long>(b) : p.ghost_source[b];
       if (s < 0) continue;
       const std::size_t source = static_cast<std::size_t>(s);
