@@ -30,8 +30,10 @@ class Parameters;
 /// 4: MaterialState holds the damage model's variables (damage_variables, two doubles) where it
 /// held the DRf onset work (one double). 8: SPH particles carry the total-Lagrangian bond
 /// fields (reference volume and h, bond reach, bonded flag, F, P K^-T). 9: MaterialState holds
-/// the imperfection field's strength_factor.
-constexpr std::uint32_t kCheckpointFormat = 9;
+/// the imperfection field's strength_factor. 10: SPH ghosts hold only the arrays a neighbour is
+/// read for (the real particles' own arrays have n_real entries), and the neighbour candidate
+/// lists are stored chunk by chunk.
+constexpr std::uint32_t kCheckpointFormat = 10;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {
