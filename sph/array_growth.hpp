@@ -1,8 +1,9 @@
 // How the per-particle and per-pair arrays grow. A distributed run changes their sizes at every
 // rebuild (migration, remote ghosts), and std::vector::resize then doubles the capacity of any
-// array that grows by even one entry: each rank held up to twice its particle and scratch arrays
-// in slack (issue 18, docs/sph.md "Memory"). Both functions grow to the size asked plus 1/16,
-// so that the next few rebuilds fit, and never shrink.
+// array that grows by even one entry: up to twice each particle and scratch array in reserved
+// heap (heaptrack's peak; resident memory is not raised, untouched capacity is never paged in:
+// docs/sph.md "Memory"). Both functions grow to the size asked plus 1/16, so that the next few
+// rebuilds fit, and never shrink.
 #pragma once
 
 #include <cstddef>

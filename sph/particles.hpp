@@ -134,14 +134,8 @@ struct Particles {
 
   /// Appends `count` ghost slots: zero entries (Eigen's set to zero) in the arrays ghosts have.
   void add_ghost_slots(std::size_t count) {
-    const std::size_t old = size(), n = old + count;
-    for_each_ghost_field([n, old](auto& field) {
-      resize_keeping(field, n);
-      using T = typename std::remove_reference_t<decltype(field)>::value_type;
-      if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
-        for (std::size_t i = old; i < n; ++i) field[i].setZero();  // Eigen leaves them undefined
-      }
-    });
+    const std::size_t n = size() + count;
+    for_each_ghost_field([n](auto& field) { grow_zeroed(field, n); });
   }
 
   /// Appends a copy of particle i (real or a ghost) as a ghost (the caller then transforms it).
@@ -197,14 +191,7 @@ struct Particles {
   /// value-initialised, Eigen's set to zero.
   void resize(std::size_t n) {
     const std::size_t old = size();
-    for_each_field([n](auto& field) {
-      const std::size_t before = field.size();
-      resize_keeping(field, n);
-      using T = typename std::remove_reference_t<decltype(field)>::value_type;
-      if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
-        for (std::size_t i = before; i < n; ++i) field[i].setZero();  // Eigen leaves them undefined
-      }
-    });
+    for_each_field([n](auto& field) { grow_zeroed(field, n); });
     for (std::size_t i = old; i < n; ++i) ghost_source[i] = -1;  // new entries are not ghosts
   }
 
@@ -251,6 +238,18 @@ struct Particles {
 
   /// How far the neighbour search reaches for particle i: h, or further for a stretched bond.
   double search_radius(std::size_t i) const { return std::max(smoothing_length[i], bond_reach[i]); }
+
+ private:
+  /// field.resize(n) (resize_keeping), new entries value-initialised and Eigen's set to zero
+  /// (its default constructor leaves them undefined).
+  template <class T>
+  static void grow_zeroed(std::vector<T>& field, std::size_t n) {
+    const std::size_t before = field.size();
+    resize_keeping(field, n);
+    if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+      for (std::size_t i = before; i < n; ++i) field[i].setZero();
+    }
+  }
 };
 
 }  // namespace ringfrag::sph

@@ -273,7 +273,7 @@ void DomainDecomposition<dim>::make_remote_ghosts(Particles<dim>& p, double reac
 
 template <int dim>
 void DomainDecomposition<dim>::release_buffers() {
-  // Full records of every remote ghost, twice: not kept until the next exchange.
+  // The records of the last migration or ghost exchange: not kept until the next one.
   std::vector<std::vector<char>>().swap(send_buffers_);
   std::vector<std::vector<char>>().swap(receive_buffers_);
 }
