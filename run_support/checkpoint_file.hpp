@@ -32,8 +32,9 @@ class Parameters;
 /// fields (reference volume and h, bond reach, bonded flag, F, P K^-T). 9: MaterialState holds
 /// the imperfection field's strength_factor. 10: SPH ghosts hold only the arrays a neighbour is
 /// read for (the real particles' own arrays have n_real entries), and the neighbour candidate
-/// lists are stored chunk by chunk.
-constexpr std::uint32_t kCheckpointFormat = 10;
+/// lists are stored chunk by chunk. 11: with a material's viscosity reconstruction the ghosts
+/// hold the velocity gradient too.
+constexpr std::uint32_t kCheckpointFormat = 11;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {

@@ -19,7 +19,8 @@ namespace ringfrag::sph {
 
 template <int dim>
 void transfer(Archive& a, Particles<dim>& p) {
-  // (31 arrays, n_real and ghosts_carry_bonds, which the Simulation sets from its materials)
+  // (31 arrays, n_real and the flags ghosts_carry_bonds and ghosts_carry_velocity_gradient,
+  // which the Simulation sets from its materials)
   static_assert(
       sizeof(Particles<dim>) == 31 * sizeof(std::vector<double>) + 2 * sizeof(std::size_t),
       "Particles changed: update transfer(Archive&, Particles&) in sph/checkpoint.cpp");

@@ -38,6 +38,58 @@ inline double viscosity(double mu, double alpha, double beta, double c_ab, doubl
   return (-alpha * c_ab + beta * mu) * mu * inverse_rho_ab;
 }
 
+/// x_ab . L x_ab over the dim x dim block of a 3x3 column-major L.
+template <int dim>
+inline double quadratic_form(const double* L, const double* x_ab) {
+  double q = 0;
+  for (int i = 0; i < dim; ++i)
+    for (int j = 0; j < dim; ++j) q += x_ab[i] * L[i + 3 * j] * x_ab[j];
+  return q;
+}
+
+/// Pi_ab of a pair of two particles whose material reconstructs its viscosity
+/// (MaterialNumerics::viscosity_reconstruction). Each side's linear velocity field is carried to
+/// the pair's midpoint, v_a - phi L_a x_ab / 2 and v_b + phi L_b x_ab / 2 (Frontiere, Raskin & Owen
+/// 2017, J. Comput. Phys. 332, 160, Eqs. 31-32), so the approach rate reads only the relative
+/// motion the gradients do not explain:
+///     w = v_ab . x_ab - phi (x_ab . L_a x_ab + x_ab . L_b x_ab) / 2,
+/// zero for any affine motion (L_a = L_b, phi = 1), the wall's isochoric stretch included. phi is
+/// van Leer's limiter of the two sides' slopes, 4 q_a q_b / (q_a + q_b)^2 where they agree in
+/// sign, else 0: a shock, where the gradient jumps, keeps Monaghan's full viscosity. The linear
+/// term acts on receding pairs too (-alpha c h w / (r^2 + 0.01 h^2), of either sign: the form of
+/// a physical viscosity, Cleary & Monaghan 1999, J. Comput. Phys. 148, 227), so particle-scale
+/// noise is damped without a mean repulsion; the quadratic term stays one-sided. Dissipative for
+/// either sign of w (the pair's power is -alpha c h w^2 W'/r / ...): momentum and energy are
+/// conserved as with Monaghan's. `reconstruct` 0 gives Monaghan 1992's Pi_ab of v_dot_x.
+template <int dim>
+inline double reconstructed_viscosity(double v_dot_x, const double* x_ab, double r2, double h_ab,
+                                      const double* L_a, const double* L_b, double reconstruct,
+                                      double alpha, double beta, double c_ab, double rho_ab) {
+  const double q_a = quadratic_form<dim>(L_a, x_ab), q_b = quadratic_form<dim>(L_b, x_ab);
+  const double sum = q_a + q_b;
+  const double limiter = 4.0 * std::max(q_a * q_b, 0.0) / (sum * sum + 1e-300);
+  const double w = v_dot_x - reconstruct * 0.5 * limiter * sum;
+  const double inverse = h_ab / (r2 + 0.01 * h_ab * h_ab);
+  const double mu_approach = std::min(w, 0.0) * inverse;  // Monaghan's mu_ab of w
+  const double mu_linear = mu_approach + reconstruct * (w * inverse - mu_approach);
+  return (-alpha * c_ab * mu_linear + beta * mu_approach * mu_approach) / rho_ab;
+}
+
+/// Pi_ab of the pair (a, b): Monaghan 1992's, or (`reconstructed`: some material reconstructs
+/// its viscosity) reconstructed_viscosity with the pair's factor reconstruction_a reconstruction_b.
+template <int dim, bool reconstructed>
+inline double pair_viscosity(const double* reconstruction, const double* gradient, std::size_t a,
+                             std::size_t b, double v_dot_x, const double* x_ab, double r2,
+                             double h_ab, double alpha, double beta, double c_ab, double rho_ab) {
+  if constexpr (reconstructed) {
+    return reconstructed_viscosity<dim>(v_dot_x, x_ab, r2, h_ab, gradient + 9 * a, gradient + 9 * b,
+                                        reconstruction[a] * reconstruction[b], alpha, beta, c_ab,
+                                        rho_ab);
+  } else {
+    return viscosity(approach_rate(v_dot_x, r2, h_ab), alpha, beta, c_ab, rho_ab);
+  }
+}
+
 /// The particle a whose neighbours are summed: its values, read once before the loop.
 template <int dim>
 struct Centre {
@@ -70,7 +122,7 @@ void store(const double* from, double (&to)[dim][dim]) {
 
 /// rate_sums with the pair form across an interface fixed at compile time (Eq. 1 costs no
 /// division per pair), of the `sums` asked for.
-template <int dim, bool solid, bool volume_form, bool contact, Sums sums>
+template <int dim, bool solid, bool volume_form, bool contact, Sums sums, bool reconstructed>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
   RateSums<dim> s;
@@ -81,10 +133,10 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
   const double *position = in.position, *velocity = in.velocity, *mass = in.mass,
                *density = in.density, *smoothing = in.smoothing_length,
                *sound_speed = in.sound_speed, *volume = in.volume, *alpha = in.viscosity_linear,
-               *beta = in.viscosity_quadratic;
+               *beta = in.viscosity_quadratic, *flag = in.artificial_stress_flag,
+               *reconstruction = in.viscosity_reconstruction, *gradient = in.velocity_gradient;
   const float* gradient_factor = in.gradient_factor;
   const int* material_of = in.material;
-  const double* flag = in.artificial_stress_flag;
   const std::uint32_t* neighbour = in.neighbour;
   constexpr bool work = sums == Sums::work, energy = sums != Sums::kinematic;
   const double* viscosity_velocity = work ? in.viscosity_velocity : velocity;
@@ -143,12 +195,13 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
           filled[i * dim + j] -= x_ab[i] * (vb * grad[j]);
         }
     }
-    const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
-                                                 0.5 * (centre.h + smoothing[b]));
+    const double r2 = squared_norm<dim>(x_ab), h_ab = 0.5 * (centre.h + smoothing[b]);
+    const double mu = pair_detail::approach_rate(v_dot_x, r2, h_ab);
     if constexpr (energy) {
-      const double pi_ab = pair_detail::viscosity(
-          mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
-          0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
+      const double pi_ab = pair_viscosity<dim, reconstructed>(
+          reconstruction, gradient, a, b, v_dot_x, x_ab, r2, h_ab, 0.5 * (centre.alpha + alpha[b]),
+          0.5 * (centre.beta + beta[b]), 0.5 * (centre.c + sound_speed[b]),
+          0.5 * (centre.rho + density[b]));
       heating -= 0.5 * mb * pi_ab * dv_grad;
     }
     if constexpr (!work) max_mu = std::max(max_mu, -mu);  // mu <= 0
@@ -173,7 +226,7 @@ RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t be
 /// force_sums with the pair form across an interface fixed at compile time; `corrected`: the
 /// pairs of a's own material read the corrected stress (the momentum correction), and
 /// mass_gradient holds the own material's share, other_mass_gradient the others'.
-template <int dim, bool volume_form, bool contact, bool corrected>
+template <int dim, bool volume_form, bool contact, bool corrected, bool reconstructed>
 ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                           std::size_t end) {
   const pair_detail::Centre<dim> centre(in, a);
@@ -187,6 +240,7 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
   const float* gradient_factor = in.gradient_factor;
   const double* corrected_stress = in.corrected_stress_over_rho2;
   const double* flag = in.artificial_stress_flag;
+  const double *reconstruction = in.viscosity_reconstruction, *gradient = in.velocity_gradient;
   const std::uint32_t* neighbour = in.neighbour;
   double mass_gradient[dim] = {}, acceleration[dim] = {}, other_gradient[dim] = {};
   double flagged = 0;
@@ -202,11 +256,11 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
       grad[d] = weight * x_ab[d];  // m_b grad_a W_ab
       v_dot_x += (centre.v[d] - velocity[dim * b + d]) * x_ab[d];
     }
-    const double mu = pair_detail::approach_rate(v_dot_x, squared_norm<dim>(x_ab),
-                                                 0.5 * (centre.h + smoothing[b]));
-    const double pi_ab =
-        pair_detail::viscosity(mu, 0.5 * (centre.alpha + alpha[b]), 0.5 * (centre.beta + beta[b]),
-                               0.5 * (centre.c + sound_speed[b]), 0.5 * (centre.rho + density[b]));
+    const double pi_ab = pair_viscosity<dim, reconstructed>(
+        reconstruction, gradient, a, b, v_dot_x, x_ab, squared_norm<dim>(x_ab),
+        0.5 * (centre.h + smoothing[b]), 0.5 * (centre.alpha + alpha[b]),
+        0.5 * (centre.beta + beta[b]), 0.5 * (centre.c + sound_speed[b]),
+        0.5 * (centre.rho + density[b]));
     const double* stress_b = stress_over_rho2 + 9 * static_cast<std::size_t>(b);
     // the volume form across an interface: m_b (S_a rho_a / rho_b + S_b rho_b / rho_a)
     double weight_a = 1.0, weight_b = 1.0;
@@ -249,15 +303,17 @@ ForceSums<dim> force_sums(const PairInputs<dim>& in, std::size_t a, std::size_t 
 namespace pair_detail {
 
 /// rate_sums of the case's interface form.
-template <int dim, bool solid, Sums sums>
+template <int dim, bool solid, Sums sums, bool reconstructed>
 RateSums<dim> rate_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                 std::size_t end) {
+  constexpr bool r = reconstructed;
   if (in.interface_pressure_contact) {
-    return in.interface_volume_form ? rate_sums<dim, solid, true, true, sums>(in, a, begin, end)
-                                    : rate_sums<dim, solid, false, true, sums>(in, a, begin, end);
+    return in.interface_volume_form
+               ? rate_sums<dim, solid, true, true, sums, r>(in, a, begin, end)
+               : rate_sums<dim, solid, false, true, sums, r>(in, a, begin, end);
   }
-  return in.interface_volume_form ? rate_sums<dim, solid, true, false, sums>(in, a, begin, end)
-                                  : rate_sums<dim, solid, false, false, sums>(in, a, begin, end);
+  return in.interface_volume_form ? rate_sums<dim, solid, true, false, sums, r>(in, a, begin, end)
+                                  : rate_sums<dim, solid, false, false, sums, r>(in, a, begin, end);
 }
 
 }  // namespace pair_detail
@@ -265,34 +321,48 @@ RateSums<dim> rate_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::s
 template <int dim, bool solid>
 RateSums<dim> rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
-  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::all>(in, a, begin, end);
+  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::all, false>(in, a, begin,
+                                                                                   end);
 }
 
 template <int dim, bool solid>
 RateSums<dim> kinematic_rate_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                   std::size_t end) {
-  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::kinematic>(in, a, begin,
-                                                                                  end);
+  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::kinematic, false>(
+      in, a, begin, end);
 }
 
 template <int dim, bool solid>
 RateSums<dim> work_sums(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                         std::size_t end) {
-  return pair_detail::rate_sums_of_form<dim, solid, pair_detail::Sums::work>(in, a, begin, end);
+  using pair_detail::Sums;
+  if (in.viscosity_reconstruction != nullptr) {
+    return pair_detail::rate_sums_of_form<dim, solid, Sums::work, true>(in, a, begin, end);
+  }
+  return pair_detail::rate_sums_of_form<dim, solid, Sums::work, false>(in, a, begin, end);
 }
 
 namespace pair_detail {
 
-/// force_sums of the case's interface form, corrected or not.
+/// force_sums of the case's interface form and viscosity, corrected or not.
+template <int dim, bool corrected, bool reconstructed>
+ForceSums<dim> force_sums_of_viscosity(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
+                                       std::size_t end) {
+  constexpr bool c = corrected, r = reconstructed;
+  if (in.interface_pressure_contact) {
+    return in.interface_volume_form ? force_sums<dim, true, true, c, r>(in, a, begin, end)
+                                    : force_sums<dim, false, true, c, r>(in, a, begin, end);
+  }
+  return in.interface_volume_form ? force_sums<dim, true, false, c, r>(in, a, begin, end)
+                                  : force_sums<dim, false, false, c, r>(in, a, begin, end);
+}
+
 template <int dim, bool corrected>
 ForceSums<dim> force_sums_of_form(const PairInputs<dim>& in, std::size_t a, std::size_t begin,
                                   std::size_t end) {
-  if (in.interface_pressure_contact) {
-    return in.interface_volume_form ? force_sums<dim, true, true, corrected>(in, a, begin, end)
-                                    : force_sums<dim, false, true, corrected>(in, a, begin, end);
-  }
-  return in.interface_volume_form ? force_sums<dim, true, false, corrected>(in, a, begin, end)
-                                  : force_sums<dim, false, false, corrected>(in, a, begin, end);
+  return in.viscosity_reconstruction != nullptr
+             ? force_sums_of_viscosity<dim, corrected, true>(in, a, begin, end)
+             : force_sums_of_viscosity<dim, corrected, false>(in, a, begin, end);
 }
 
 }  // namespace pair_detail

@@ -60,6 +60,11 @@ struct PairInputs {
   /// evaluation whose work is summed; `velocity` then holds the work velocity), dim per particle
   /// [m/s]; unused elsewhere
   const double* viscosity_velocity = nullptr;
+  /// The viscosity reconstruction (MaterialNumerics::viscosity_reconstruction): 1 per particle
+  /// whose material has it, else 0, and the velocity gradients L the pairs of two such particles
+  /// read (9 per particle, 3x3 column-major); nullptr: Monaghan 1992's Pi_ab for every pair
+  const double* viscosity_reconstruction = nullptr;
+  const double* velocity_gradient = nullptr;
   const std::uint32_t* neighbour;  ///< neighbour list: entries [begin(a), end(a))
   /// (dW/dr)/r at h_ab per entry [1/m^(dim+2)], in float (docs/sph.md, "Memory per pair")
   const float* gradient_factor;

@@ -85,6 +85,9 @@ struct Particles {
   /// Whether the ghosts carry the bonds' F, P K^-T and initial positions (a scene with
   /// total-Lagrangian materials); set before the first ghost is made.
   bool ghosts_carry_bonds = true;
+  /// Whether the ghosts carry the velocity gradient (a material with the `viscosity
+  /// reconstruction`, whose pair viscosity reads both particles' gradients); set likewise.
+  bool ghosts_carry_velocity_gradient = false;
   /// Real particles and ghosts. The real particles' own arrays (for_each_own_field) have n_real
   /// entries, every other array size().
   std::size_t size() const { return position.size(); }
@@ -221,19 +224,22 @@ struct Particles {
     f(fixed), f(ghost_source), f(surface_area), f(reference_volume);
     f(reference_smoothing_length), f(bond_reach), f(bonded), f(kernel_correction);
     if (ghosts_carry_bonds) f(initial_position), f(deformation_gradient), f(bond_stress);
+    if (ghosts_carry_velocity_gradient) f(velocity_gradient);
   }
 
   /// The arrays of the real particles only (n_real entries): their rates, pressure, velocity
   /// gradient, constitutive history and surface normal, read of the particle itself only (the
   /// tracers take their neighbours' history from Simulation::neighbour_histories); without bonds
-  /// also the bonds' fields and the initial position. A ghost of the 1:1 or 10:1 ring without
-  /// them holds 480 bytes less (issue 18: a rank's ghosts are a third of its particles at 4
-  /// ranks).
+  /// also the bonds' fields and the initial position; the velocity gradient only where no
+  /// material reconstructs its viscosity (ghosts_carry_velocity_gradient). A ghost of the 1:1 or
+  /// 10:1 ring without them holds 480 bytes less (issue 18: a rank's ghosts are a third of its
+  /// particles at 4 ranks).
   template <class F>
   void for_each_own_field(F&& f) {
     f(acceleration), f(density_rate), f(specific_energy), f(energy_rate), f(pressure);
-    f(velocity_gradient), f(history), f(surface_normal);
+    f(history), f(surface_normal);
     if (!ghosts_carry_bonds) f(initial_position), f(deformation_gradient), f(bond_stress);
+    if (!ghosts_carry_velocity_gradient) f(velocity_gradient);
   }
 
   /// How far the neighbour search reaches for particle i: h, or further for a stretched bond.

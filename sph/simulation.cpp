@@ -79,6 +79,15 @@ Simulation<dim>::Simulation(Particles<dim> particles,
   }
   p_.ghosts_carry_bonds = has_bonds_;
   for (const MaterialNumerics& n : numerics_) {
+    reconstructs_viscosity_ = reconstructs_viscosity_ || n.viscosity_reconstruction;
+  }
+  if (reconstructs_viscosity_ && !settings_.compatible_energy) {
+    throw std::invalid_argument(
+        "Simulation: the viscosity reconstruction needs the compatible energy equation (the "
+        "trapezoidal one's rates loop would read the velocity gradients it writes)");
+  }
+  p_.ghosts_carry_velocity_gradient = reconstructs_viscosity_;
+  for (const MaterialNumerics& n : numerics_) {
     crack_cut_radius_.push_back(n.crack_cut_radius);
     has_cuts_ = has_cuts_ || n.crack_cut_radius > 0;
   }
@@ -446,6 +455,9 @@ void Simulation<dim>::refresh_ghosts(GhostUpdate changed) {
     p_.stress[g] = q * p_.stress[s] * q.transpose();
     p_.artificial_stress[g] = q * p_.artificial_stress[s] * q.transpose();
     p_.kernel_correction[g] = q * p_.kernel_correction[s] * q.transpose();
+    if (reconstructs_viscosity_) {  // the image's velocity field is Q v(Q^T x): L' = Q L Q^T
+      p_.velocity_gradient[g] = q * p_.velocity_gradient[s] * q.transpose();
+    }
     p_.surface_area[g] = 0;
   }
 }
@@ -507,10 +519,14 @@ void Simulation<dim>::refresh_viscosity_coefficients() {
   const std::size_t size = p_.size();
   resize_discarding(viscosity_linear_, size);
   resize_discarding(viscosity_quadratic_, size);
+  if (reconstructs_viscosity_) resize_discarding(viscosity_reconstruction_, size);
 #pragma omp parallel for
   for (std::size_t b = 0; b < size; ++b) {
-    viscosity_linear_[b] = numerics_[p_.material[b]].viscosity_linear;
-    viscosity_quadratic_[b] = numerics_[p_.material[b]].viscosity_quadratic;
+    const MaterialNumerics& n = numerics_[p_.material[b]];
+    viscosity_linear_[b] = n.viscosity_linear;
+    viscosity_quadratic_[b] = n.viscosity_quadratic;
+    // (a failed particle's strain rate is its own, as its stress: it keeps the reconstruction)
+    if (reconstructs_viscosity_) viscosity_reconstruction_[b] = n.viscosity_reconstruction;
   }
 }
 
@@ -526,6 +542,10 @@ PairInputs<dim> Simulation<dim>::pair_inputs() const {
   in.volume = volume_.data();
   in.viscosity_linear = viscosity_linear_.data();
   in.viscosity_quadratic = viscosity_quadratic_.data();
+  if (reconstructs_viscosity_) {
+    in.viscosity_reconstruction = viscosity_reconstruction_.data();
+    in.velocity_gradient = p_.velocity_gradient.data()->data();
+  }
   in.material = p_.material.data();
   in.artificial_stress_flag = has_artificial_stress_.data();
   in.stress_over_rho2 = stress_over_rho2_.empty() ? nullptr : stress_over_rho2_.data()->data();
@@ -555,7 +575,9 @@ void Simulation<dim>::compute_rates() {
 #pragma omp parallel for
   for (std::size_t b = 0; b < p_.size(); ++b) volume_[b] = p_.mass[b] / p_.density[b];
   refresh_viscosity_coefficients();
-  const PairInputs<dim> in = pair_inputs();
+  PairInputs<dim> in = pair_inputs();
+  // (this loop writes the velocity gradients; its kinematic sums read no Pi_ab)
+  in.velocity_gradient = nullptr, in.viscosity_reconstruction = nullptr;
   max_mu_.assign(n, 0.0);
   resize_keeping(stress_power_, n);
   const PairInputs<dim> others = bonds_.others(in);

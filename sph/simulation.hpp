@@ -54,7 +54,12 @@ class DomainDecomposition;
 struct MaterialNumerics {
   double viscosity_linear = 1.0;     ///< alpha (Monaghan 1992) [-]
   double viscosity_quadratic = 2.0;  ///< beta [-]
-  double artificial_stress = 0.0;    ///< epsilon of Gray et al. 2001 (0: off) [-]
+  /// The pair viscosity between two particles of this (updated-Lagrangian strength) material acts
+  /// on the part of their approach that their velocity gradients do not explain, and its linear
+  /// term on receding pairs too (pair_sums.hpp, `reconstructed_viscosity`; docs/sph.md "The
+  /// viscosity in plastic flow"); false: Monaghan 1992's Pi_ab on every approaching pair
+  bool viscosity_reconstruction = false;
+  double artificial_stress = 0.0;  ///< epsilon of Gray et al. 2001 (0: off) [-]
   /// delta of Molteni & Colagrossi 2009's density diffusion, d rho/dt += delta h c lap(rho)
   /// over the material's own particles (0: off; updated-Lagrangian strength materials) [-]
   double density_diffusion = 0.0;
@@ -445,7 +450,11 @@ class Simulation {
   /// of its own material (the pair loops take the uniform-fluid sums); set at each
   /// rebuild.
   std::vector<std::uint8_t> uniform_fluid_;
-  std::vector<double> viscosity_linear_, viscosity_quadratic_;  ///< alpha, beta per particle
+  std::vector<double> viscosity_linear_, viscosity_quadratic_;
+  /// 1 where the particle's material reconstructs its viscosity, else 0 (per slot; empty when
+  /// no material does: reconstructs_viscosity_)
+  std::vector<double> viscosity_reconstruction_;
+  bool reconstructs_viscosity_ = false;    ///< alpha, beta per particle
   std::vector<Tensor3> ghost_reflection_;  ///< per ghost: the orthogonal map Q applied (walls)
   std::vector<Vec<dim>> ghost_offset_;     ///< per ghost: x_ghost = Q x_real + offset
   bool sort_pending_ = false;

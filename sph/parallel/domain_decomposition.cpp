@@ -30,8 +30,9 @@ void take(const char*& in, T& value) {
 /// (mass, material, id are fixed). The bonds' fields only in a scene with bonds
 /// (Particles::ghosts_carry_bonds; without, the ghosts do not have them). `everything`: the
 /// record a ghost is made from, both of the former and the fixed fields a neighbour is read for.
-/// A ghost has no rates, pressure (it carries the stress), velocity gradient, constitutive
-/// history or surface normal (Particles::for_each_own_field), and its surface area and ghost
+/// A ghost has no rates, pressure (it carries the stress), velocity gradient (unless a material
+/// reconstructs its viscosity), constitutive history or surface normal
+/// (Particles::for_each_own_field), and its surface area and ghost
 /// source are not sent. Of the 828 bytes of a particle's full record (migration) the rings'
 /// ghost records have 327.
 template <int dim, class F>
@@ -42,6 +43,7 @@ void for_each_sent_field(Particles<dim>& p, GhostUpdate changed, F&& f) {
     f(p.density), f(p.smoothing_length), f(p.sound_speed), f(p.stress), f(p.artificial_stress);
     if (bonds) f(p.bond_reach), f(p.bonded), f(p.deformation_gradient), f(p.bond_stress);
     f(p.kernel_correction);
+    if (p.ghosts_carry_velocity_gradient) f(p.velocity_gradient);
   }
   if (changed == GhostUpdate::everything) {
     f(p.mass), f(p.material), f(p.role), f(p.id), f(p.fixed), f(p.reference_volume);

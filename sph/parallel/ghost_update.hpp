@@ -7,7 +7,7 @@ namespace ringfrag::sph {
 
 enum class GhostUpdate {
   kinematics,  ///< after kick, drift, wrap and removal: position, velocity, active flag
-  state,       ///< after the material update: density, h, sound speed, stress, R
+  state,       ///< after the material update: density, h, sound speed, stress, R (and L)
   everything,  ///< ghosts just made
 };
 

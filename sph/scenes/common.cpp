@@ -44,6 +44,14 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
       {"viscosity linear", explosive ? 1.5 : 1.0, 0, 10, "-", "alpha of Monaghan 1992 (Q1)"});
   entry.numerics.viscosity_quadratic =
       sph.get({"viscosity quadratic", 2.0, 0, 10, "-", "beta of Monaghan 1992 (Q2)"});
+  // `linear`: between two of this material's particles the viscosity reads only the relative
+  // velocity their velocity gradients do not explain (Frontiere, Raskin & Owen 2017's linear
+  // reconstruction, van Leer limited), its linear term two-sided; `none`: Monaghan 1992's on
+  // every approaching pair, which in isochoric plastic flow resists like a strength of its own
+  // (docs/sph.md, "The viscosity in plastic flow"). The ring scenes' steel: linear.
+  const std::string reconstruction = sph.get_string("viscosity reconstruction", "none");
+  entry.numerics.viscosity_reconstruction =
+      select_by_name(sph.path("viscosity reconstruction"), reconstruction, {"none", "linear"}) == 1;
   // updated Lagrangian: Eq. 1 between every pair; total Lagrangian: bonds between the
   // material's particles from their initial places (sph/total_lagrangian.hpp, docs/sph.md
   // "Total-Lagrangian steel"), for strength materials.
@@ -80,6 +88,10 @@ MaterialEntry read_material(const Parameters& parameters, const std::string& nam
   if (entry.numerics.density_diffusion > 0 && (!strength || entry.numerics.total_lagrangian)) {
     throw InputError(sph.path("density diffusion") +
                      " > 0 needs an updated-Lagrangian strength material (set 0)");
+  }
+  if (entry.numerics.viscosity_reconstruction && (!strength || entry.numerics.total_lagrangian)) {
+    throw InputError(sph.path("viscosity reconstruction") +
+                     " = linear needs an updated-Lagrangian strength material (set none)");
   }
   if (entry.numerics.total_lagrangian) read_bond_numerics(sph, entry.numerics);
   return entry;

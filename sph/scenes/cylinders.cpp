@@ -95,7 +95,14 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
 ///   40 us (573 MPa at 60 us against the FE's 1038); at 1.5 dx it holds (1086 MPa), the FE-SPH
 ///   velocity difference to 120 us falls from 7.7 to 2.2 % and the ring breaks into as many
 ///   fragments as at 1.5 mm (docs/fem_replay_check.md, "The steel's kernel length"). Fewer,
-///   longer steps (dt goes as h) keep the cost.
+///   longer steps (dt goes as h) keep the cost;
+/// - the steel's viscosity reconstruction (`linear`) and no artificial stress: Monaghan's
+///   viscosity on every approaching pair resisted the wall's isochoric thinning like a strength
+///   of its own, and the wall carried 10 % more hoop stress than its flow stress; reconstructed,
+///   the replayed 1:1 ring follows the FE on the same load within 0.6 % (1.9 % before) and
+///   carries 1.04-1.05 of its flow stress, and its two-sided linear term holds the wall together
+///   without the artificial stress, which had taken 6 % of the hoop force (docs/sph.md, "The
+///   viscosity in plastic flow").
 Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
@@ -107,6 +114,8 @@ Parameters with_ring_numerics(const Parameters& p) {
   if (!bonds && !fluid) {
     set_default(copy, "steel/sph/density diffusion", "0.1");
     set_default(copy, "steel/sph/smoothing length factor", "1.5");
+    set_default(copy, "steel/sph/viscosity reconstruction", "linear");
+    set_default(copy, "steel/sph/artificial stress", "0");
   }
   return copy;
 }

@@ -12,7 +12,8 @@ against 0.3-1.5 % of the trapezoidal energy equation in the same runs. Runs that
 term: two fluids with a shock, the programmed burn and a density ratio of 4.5 (Gurney, Eq. 1 and
 the volume form with pressure traction), wall ghosts (Sod), the total-Lagrangian steel on its
 charge with damage and failures (ring, 1 and 2 MPI ranks), and surface loads on the steel alone
-(pressure ring, with failures).
+(pressure ring, with failures). The rings' trapezoidal runs take Monaghan's viscosity: their
+steel's viscosity reconstruction needs the compatible equation (the solver refuses the pair).
 
 usage: check_energy_conservation.py EXE SOURCE_DIR WORK_DIR
 """
@@ -44,8 +45,9 @@ def main():
     failures = []
     for name, case, args, ranks in RUNS:
         compatible = run(exe, source / "cases" / case, work / name, *args, ranks=ranks)
+        monaghan = ["--set", "steel/sph/viscosity reconstruction=none"] if "ring" in case else []
         trapezoidal = run(exe, source / "cases" / case, work / (name + "_trapezoidal"), *args,
-                          "--set", "energy equation=trapezoidal", ranks=ranks)
+                          "--set", "energy equation=trapezoidal", *monaghan, ranks=ranks)
         error = compatible["energy_error_rel"]
         print(f"{name}: energy error {error:.2e} (trapezoidal {trapezoidal['energy_error_rel']:.2e})"
               f", {ranks} rank(s)")

@@ -10,8 +10,10 @@ case (cases/verify_sod.prm, its default dx), a short ring (cases/ring_1x1.prm --
 --end-time 3e-6) and the same ring broken into pieces: at dx = 3 mm with its charge extensions
 cut to 12 mm (as tests/sph_parallel/check_ranks.py, which asserts the same across MPI ranks; the
 full 45 / 32 mm charge runs away at this coarse dx, docs/sph.md "Particle layouts") to 100 us,
-where it has broken (4 fragments at 100 us, 3 at 90 us); that run must give at least 2 fragments, so that the
-fragment list is tested and not one piece. On a difference, prints the first differing line of
+with a brittler LEf (steel/damage/S = 10 MPa, a third of the calibrated value; with it the ring
+has 9 fragments at 100 us; with the calibrated S the 3-mm ring holds together to 150 us since the
+rings' viscosity reconstruction, docs/sph.md "The viscosity in plastic flow"); that run must give
+at least 2 fragments, so that the fragment list is tested and not one piece. On a difference, prints the first differing line of
 each file and fails.
 """
 import subprocess
@@ -23,7 +25,8 @@ RUNS = {
     "ring": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "3e-6"]),
     "ring_fragments": ("ring_1x1.prm", ["--dx", "3e-3", "--end-time", "100e-6",
                                         "--set", "ring/charge extension left=12e-3",
-                                        "--set", "ring/charge extension right=12e-3"]),
+                                        "--set", "ring/charge extension right=12e-3",
+                                        "--set", "steel/damage/S=1e7"]),
 }
 # Runs whose fragments.csv must hold at least this many fragments (else the check tests nothing).
 MIN_FRAGMENTS = {"ring_fragments": 2}

@@ -88,7 +88,19 @@ struct Cloud {
     in.particle_spacing = spacing;
     in.neighbour = neighbour.data();
     in.gradient_factor = gradient_factor.data();
+    if (!reconstruction.empty()) {
+      in.viscosity_reconstruction = reconstruction.data();
+      in.velocity_gradient = velocity_gradient.data();
+    }
     return in;
+  }
+
+  /// The viscosity reconstruction on every particle, each with velocity gradient L.
+  void reconstruct_viscosity(const Eigen::Matrix3d& L) {
+    reconstruction.assign(size(), 1.0);
+    velocity_gradient.clear();
+    for (std::size_t a = 0; a < size(); ++a)
+      for (int i = 0; i < 9; ++i) velocity_gradient.push_back(L(i));
   }
 
   /// Random symmetric R (Pa m^6/kg^2 scale of 0.3 sigma / rho^2) on every other particle.
@@ -107,6 +119,7 @@ struct Cloud {
 
   double spacing = 1e-3;
   std::vector<double> artificial_stress = std::vector<double>(9 * 1000, 0.0);
+  std::vector<double> reconstruction, velocity_gradient;  // empty: Monaghan's viscosity
 };
 
 /// A jittered cubic lattice of n^3 particles of spacing dx, h = 1.2 dx, v = G x.
@@ -543,6 +556,113 @@ TEST(PairSums, TheMomentumCorrectionCarriesAFreeRingsWholeHoopForce) {
   EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
   EXPECT_NEAR(power + stress_power, 0.0, 1e-12 * std::abs(power));
   EXPECT_GT(std::abs(power), 0.5 * std::abs(exact) * radial_speed);
+}
+
+/// The viscous acceleration of particle a: the forces' sum with no stress (every pressure 0).
+Eigen::Vector3d viscous_acceleration(const Cloud& c, std::size_t a) {
+  Cloud no_stress = c;
+  std::fill(no_stress.stress_over_rho2.begin(), no_stress.stress_over_rho2.end(), 0.0);
+  std::fill(no_stress.pressure_over_rho2.begin(), no_stress.pressure_over_rho2.end(), 0.0);
+  const PairInputs<3> in = no_stress.inputs();
+  return Eigen::Vector3d::Map(force_sums<3>(in, a, c.begin[a], c.end[a]).acceleration);
+}
+
+TEST(PairSums, ReconstructedViscosityDoesNotResistAnAffineFlow) {
+  // The expanding ring wall's isochoric stretch (tr G = 0). Monaghan's Pi_ab acts on every
+  // approaching pair (those across the two thinning directions), a viscous stress of order
+  // alpha rho c h |G_zz| = 1.5 x 7800 x 5000 x 1.2e-3 x 5e3 = 0.35 GPa that resists the flow
+  // like a strength: it heats at q |G| / rho ~ 4e8 W/kg, and at a face, where the support is
+  // cut, it pulls with q / (rho dx) ~ 4e7 m/s^2. With each side's gradient reconstructed to the
+  // midpoint, v_ab . x_ab - x_ab . G x_ab = 0 for every pair: no viscous force, no heating.
+  const Eigen::Matrix3d G = Eigen::Vector3d(1e4, -0.5e4, -0.5e4).asDiagonal();  // [1/s]
+  Cloud c = lattice(7, G, 21);
+  const std::size_t inside = 3 * 49 + 3 * 7 + 3, face = 3 * 49 + 3 * 7 + 6;
+  const double pull = viscous_acceleration(c, face).norm();  // [m/s^2]
+  PairInputs<3> plain = c.inputs();
+  plain.viscosity_velocity = c.velocity.data();
+  const double heating =
+      work_sums<3, true>(plain, inside, c.begin[inside], c.end[inside]).viscous_heating;  // [W/kg]
+  EXPECT_GT(pull, 4e6);     // the estimate within a factor 10 (the kernel's moments; 1.3e7)
+  EXPECT_GT(heating, 4e7);  // likewise (1.3e8)
+  c.reconstruct_viscosity(G);
+  PairInputs<3> in = c.inputs();
+  in.viscosity_velocity = c.velocity.data();
+  for (std::size_t a = 0; a < c.size(); a += 5) {
+    EXPECT_LT(viscous_acceleration(c, a).norm(), 1e-9 * pull) << "particle " << a;
+    EXPECT_LT(std::fabs(work_sums<3, true>(in, a, c.begin[a], c.end[a]).viscous_heating),
+              1e-9 * heating)
+        << "particle " << a;
+  }
+}
+
+/// Two particles 0.8 dx apart along x, of velocities v_a, v_b and velocity gradients L_a, L_b.
+Cloud pair_of(double v_a, double v_b, const Eigen::Matrix3d& L_a, const Eigen::Matrix3d& L_b) {
+  Cloud c;
+  c.add(Eigen::Vector3d(0.8e-3, 0, 0), Eigen::Vector3d(v_a, 0, 0), 7.8e-6, 7800, 1.2e-3, 0);
+  c.add(Eigen::Vector3d::Zero(), Eigen::Vector3d(v_b, 0, 0), 7.8e-6, 7800, 1.2e-3, 0);
+  c.find_neighbours();
+  c.reconstruct_viscosity(L_a);
+  for (int i = 0; i < 9; ++i) c.velocity_gradient[9 + i] = L_b(i);
+  return c;
+}
+
+TEST(PairSums, ReconstructedViscosityKeepsMonaghansAtAJumpAndDampsARecedingPair) {
+  const double dx = 1e-3, r = 0.8 * dx, h = 1.2e-3, c0 = 5000, rho = 7800, m = 7.8e-6;
+  const double alpha = 1.5, beta = 2.0;
+  const double F = Kernel<3>(KernelType::cubic_spline).gradient_factor(r, h);  // (dW/dr)/r
+  // Hand value: dv_a/dt = -m_b Pi_ab F x_ab, Pi_ab = (-alpha c mu + beta mu^2) / rho, mu = h
+  // v_ab . x_ab / (r^2 + 0.01 h^2) (Monaghan 1992), x_ab = r e_x.
+  const auto acceleration = [&](double v_dot_x, bool approach_only) {
+    const double mu_l =
+        h * (approach_only ? std::min(v_dot_x, 0.0) : v_dot_x) / (r * r + 0.01 * h * h);
+    const double mu_q = h * std::min(v_dot_x, 0.0) / (r * r + 0.01 * h * h);
+    return -m * (-alpha * c0 * mu_l + beta * mu_q * mu_q) / rho * F * r;
+  };
+  // A shock: a compressed side (L_a) meets one at rest (L_b = 0): the limiter's slopes differ
+  // in sign or vanish, so the pair keeps Monaghan's full Pi_ab of the raw approach.
+  const Eigen::Matrix3d compressed = Eigen::Vector3d(-2e5, 0, 0).asDiagonal();
+  const Cloud shock = pair_of(-100, 0, compressed, Eigen::Matrix3d::Zero());
+  EXPECT_NEAR(viscous_acceleration(shock, 0).x(), acceleration(-100 * r, true),
+              1e-6 * std::fabs(acceleration(-100 * r, true)));
+  // Particle-scale noise, no gradient on either side: a receding pair, which Monaghan's
+  // viscosity leaves alone, is damped by the two-sided linear term (an attraction here).
+  const Cloud noise = pair_of(+30, 0, Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero());
+  const double expected = acceleration(30 * r, false);
+  EXPECT_LT(expected, 0);
+  EXPECT_NEAR(viscous_acceleration(noise, 0).x(), expected, 1e-6 * std::fabs(expected));
+  // Both sides with the gradient that explains their relative motion: no viscosity at all.
+  const Eigen::Matrix3d explains = Eigen::Vector3d(-100 / r, 0, 0).asDiagonal();
+  const Cloud affine = pair_of(-100, 0, explains, explains);
+  EXPECT_LT(viscous_acceleration(affine, 0).norm(), 1e-9 * std::fabs(acceleration(-100 * r, true)));
+}
+
+TEST(PairSums, ReconstructedViscosityConservesMomentumAndBooksItsWorkAsHeat) {
+  // Random velocities and random gradients per particle: Pi_ab is symmetric in a and b (both
+  // sides' reconstructions enter the same way), so sum_a m_a dv_a/dt = 0, and the work sums'
+  // heating is minus the viscous forces' power: sum_a m_a (dv_a/dt . v_a + heating_a) = 0.
+  Eigen::Matrix3d G;
+  G << -3e4, 1e3, 0, 2e3, -1e4, 5e3, 0, -1e3, 2e4;
+  Cloud c = lattice(6, G, 17);
+  c.reconstruct_viscosity(G);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& v : c.velocity) v += 20.0 * u(rng);
+  for (double& l : c.velocity_gradient) l += 1e4 * u(rng);
+  PairInputs<3> in = c.inputs();
+  in.viscosity_velocity = c.velocity.data();
+  Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
+  double power = 0, heating = 0, scale = 0;
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    const Eigen::Vector3d acc = viscous_acceleration(c, a);
+    momentum_rate += c.mass[a] * acc;
+    scale += c.mass[a] * acc.norm();
+    power += c.mass[a] * acc.dot(Eigen::Vector3d::Map(&c.velocity[3 * a]));
+    heating += c.mass[a] * work_sums<3, true>(in, a, c.begin[a], c.end[a]).viscous_heating;
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
+  EXPECT_GT(heating, 0);  // dissipative
+  EXPECT_NEAR(power + heating, 0.0, 1e-10 * heating);
 }
 
 }  // namespace

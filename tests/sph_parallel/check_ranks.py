@@ -4,8 +4,10 @@
     check_ranks.py EXE SOURCE_DIR WORK_DIR ring|bonds|sod
 
 ring: the 1:1 ring (cases/ring_1x1.prm) at dx = 3 mm with its charge extensions cut to 12 mm
-      (as tests/sph/check_restart.py) to 100 us, where it has broken into pieces (4 at 100 us),
-      on 1 rank and on 2 ranks. (With the full 45 / 32 mm extensions, the ring's default until
+      (as tests/sph/check_restart.py) and a brittler LEf (steel/damage/S = 10 MPa, a third of
+      the calibrated value: with that the coarse ring holds together to 150 us since the rings'
+      viscosity reconstruction, docs/sph.md "The viscosity in plastic flow") to 100 us, where it
+      has broken into pieces (9 at 100 us), on 1 rank and on 2 ranks. (With the full 45 / 32 mm extensions, the ring's default until
       issue 13, the products in the long lower extension ran away at this coarse dx once the
       charge had its exact mass: density to 0 within a few steps at 20-31 us, "invalid state",
       in every layout and seed tried, before the ring broke; the 5 % light charge of the old
@@ -63,7 +65,7 @@ from sph_check import finish, run  # noqa: E402
 HISTORY_TOLERANCE = 1e-9
 # The 1:1 ring at 3 mm with 12 mm charge extensions (docstring); each test adds its end time.
 RING_ARGS = ("--dx", "3e-3", "--set", "ring/charge extension left=12e-3",
-             "--set", "ring/charge extension right=12e-3")
+             "--set", "ring/charge extension right=12e-3", "--set", "steel/damage/S=1e7")
 
 
 def check_mass_balance(directory, summary, failures):
