@@ -49,9 +49,9 @@ inline double quadratic_form(const double* L, const double* x_ab) {
 
 /// Pi_ab of a pair of two particles whose material reconstructs its viscosity
 /// (MaterialNumerics::viscosity_reconstruction). Each side's linear velocity field is carried to
-/// the pair's midpoint, v_a - phi L_a x_ab / 2 and v_b + phi L_b x_ab / 2 (Frontiere, Raskin & Owen
-/// 2017, J. Comput. Phys. 332, 160, Eqs. 31-32), so the approach rate reads only the relative
-/// motion the gradients do not explain:
+/// the pair's midpoint, v_a - phi L_a x_ab / 2 and v_b + phi L_b x_ab / 2 (the linear
+/// reconstruction of Frontiere, Raskin & Owen 2017, J. Comput. Phys. 332, 160), so the approach
+/// rate reads only the relative motion the gradients do not explain:
 ///     w = v_ab . x_ab - phi (x_ab . L_a x_ab + x_ab . L_b x_ab) / 2,
 /// zero for any affine motion (L_a = L_b, phi = 1), the wall's isochoric stretch included. phi is
 /// van Leer's limiter of the two sides' slopes, 4 q_a q_b / (q_a + q_b)^2 where they agree in
@@ -59,8 +59,9 @@ inline double quadratic_form(const double* L, const double* x_ab) {
 /// term acts on receding pairs too (-alpha c h w / (r^2 + 0.01 h^2), of either sign: the form of
 /// a physical viscosity, Cleary & Monaghan 1999, J. Comput. Phys. 148, 227), so particle-scale
 /// noise is damped without a mean repulsion; the quadratic term stays one-sided. Dissipative for
-/// either sign of w (the pair's power is -alpha c h w^2 W'/r / ...): momentum and energy are
-/// conserved as with Monaghan's. `reconstruct` 0 gives Monaghan 1992's Pi_ab of v_dot_x.
+/// either sign of w (the linear term's dissipation alpha c h w^2 |dW/dr| / (r rho (r^2 + 0.01
+/// h^2)) >= 0); symmetric in a and b, so momentum and energy are conserved as with Monaghan's.
+/// `reconstruct` 0 gives Monaghan 1992's Pi_ab of v_dot_x.
 template <int dim>
 inline double reconstructed_viscosity(double v_dot_x, const double* x_ab, double r2, double h_ab,
                                       const double* L_a, const double* L_b, double reconstruct,

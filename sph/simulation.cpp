@@ -525,7 +525,6 @@ void Simulation<dim>::refresh_viscosity_coefficients() {
     const MaterialNumerics& n = numerics_[p_.material[b]];
     viscosity_linear_[b] = n.viscosity_linear;
     viscosity_quadratic_[b] = n.viscosity_quadratic;
-    // (a failed particle's strain rate is its own, as its stress: it keeps the reconstruction)
     if (reconstructs_viscosity_) viscosity_reconstruction_[b] = n.viscosity_reconstruction;
   }
 }
@@ -576,8 +575,9 @@ void Simulation<dim>::compute_rates() {
   for (std::size_t b = 0; b < p_.size(); ++b) volume_[b] = p_.mass[b] / p_.density[b];
   refresh_viscosity_coefficients();
   PairInputs<dim> in = pair_inputs();
-  // (this loop writes the velocity gradients; its kinematic sums read no Pi_ab)
-  in.velocity_gradient = nullptr, in.viscosity_reconstruction = nullptr;
+  // This loop writes the velocity gradients, and its kinematic sums read no Pi_ab.
+  in.velocity_gradient = nullptr;
+  in.viscosity_reconstruction = nullptr;
   max_mu_.assign(n, 0.0);
   resize_keeping(stress_power_, n);
   const PairInputs<dim> others = bonds_.others(in);
