@@ -79,6 +79,8 @@ Simulation<dim>::Simulation(Particles<dim> particles,
   }
   p_.ghosts_carry_bonds = has_bonds_;
   for (const MaterialNumerics& n : numerics_) {
+    crack_cut_radius_.push_back(n.crack_cut_radius);
+    has_cuts_ = has_cuts_ || n.crack_cut_radius > 0;
     reconstructs_viscosity_ = reconstructs_viscosity_ || n.viscosity_reconstruction;
   }
   if (reconstructs_viscosity_ && !settings_.compatible_energy) {
@@ -87,10 +89,6 @@ Simulation<dim>::Simulation(Particles<dim> particles,
         "trapezoidal one's rates loop would read the velocity gradients it writes)");
   }
   p_.ghosts_carry_velocity_gradient = reconstructs_viscosity_;
-  for (const MaterialNumerics& n : numerics_) {
-    crack_cut_radius_.push_back(n.crack_cut_radius);
-    has_cuts_ = has_cuts_ || n.crack_cut_radius > 0;
-  }
 }
 
 template <int dim>

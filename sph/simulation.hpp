@@ -450,11 +450,11 @@ class Simulation {
   /// of its own material (the pair loops take the uniform-fluid sums); set at each
   /// rebuild.
   std::vector<std::uint8_t> uniform_fluid_;
-  std::vector<double> viscosity_linear_, viscosity_quadratic_;
+  std::vector<double> viscosity_linear_, viscosity_quadratic_;  ///< alpha, beta per particle
   /// 1 where the particle's material reconstructs its viscosity, else 0 (per slot; empty when
   /// no material does: reconstructs_viscosity_)
   std::vector<double> viscosity_reconstruction_;
-  bool reconstructs_viscosity_ = false;    ///< alpha, beta per particle
+  bool reconstructs_viscosity_ = false;    ///< some material has the viscosity reconstruction
   std::vector<Tensor3> ghost_reflection_;  ///< per ghost: the orthogonal map Q applied (walls)
   std::vector<Vec<dim>> ghost_offset_;     ///< per ghost: x_ghost = Q x_real + offset
   bool sort_pending_ = false;
