@@ -725,50 +725,53 @@ std::vector<PointSample> ExplicitModel::point_samples() const {
   return out;
 }
 
-std::array<ExplicitModel::PointId, kTracers> ExplicitModel::nearest_points(
-    const std::array<TracerTarget, kTracers>& targets) const {
-  struct {
-    double distance;
-    int tag;  // 8 cell + point
-  } nearest[kTracers];
-  for (auto& n : nearest) n = {std::numeric_limits<double>::infinity(), 0};
+std::vector<ExplicitModel::TracerMember> ExplicitModel::tracer_members(
+    const std::array<TracerTarget, kTracers>& targets, double l) const {
+  std::vector<TracerMember> members;
   for (const Element& e : elements_) {
     const NodeVectors x0 = gather(reference_, e);
     for (int q = 0; q < points_; ++q) {
       const Vector3 p = point_location(x0, q);
       for (int t = 0; t < kTracers; ++t) {
-        const double d = distance_to(targets[t], p[0], p[1], p[2]);
-        const int tag = static_cast<int>(8 * e.cell_index + q);
-        if (d < nearest[t].distance || (d == nearest[t].distance && tag < nearest[t].tag))
-          nearest[t] = {d, tag};
+        const double w = tracer_filter_weight(distance_to(targets[t], p[0], p[1], p[2]), l);
+        if (w > 0) members.push_back({e.cell_index, q, t, e.point_mass[q] * w});
       }
     }
   }
-  MPI_Allreduce(MPI_IN_PLACE, nearest, kTracers, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
-  std::array<PointId, kTracers> ids;
-  for (int t = 0; t < kTracers; ++t) ids[t] = {unsigned(nearest[t].tag / 8), nearest[t].tag % 8};
-  return ids;
+  std::sort(members.begin(), members.end(),
+            [](const TracerMember& a, const TracerMember& b) { return a.cell < b.cell; });
+  return members;
 }
 
-std::array<TracerState, kTracers> ExplicitModel::point_states(
-    const std::array<PointId, kTracers>& ids) const {
-  std::array<double, kTracers * TracerState::kFields> fields{};
+std::vector<TracerRecord> ExplicitModel::tracer_records(
+    const std::vector<TracerMember>& members) const {
+  std::vector<TracerRecord> mine;
   for (const Element& e : elements_) {
-    for (int t = 0; t < kTracers; ++t) {
-      if (e.cell_index != ids[t].cell || e.eroded) continue;
-      const PointSample p = sample(e, positions(e), ids[t].point);
+    if (e.eroded) continue;
+    const auto [first, last] = std::equal_range(
+        members.begin(), members.end(), TracerMember{e.cell_index, 0, 0, 0},
+        [](const TracerMember& a, const TracerMember& b) { return a.cell < b.cell; });
+    if (first == last) continue;
+    const NodeVectors x = positions(e);
+    for (auto m = first; m != last; ++m) {
+      const PointSample p = sample(e, x, m->point);
       const TracerState s{radius_of(p.position), p.position[2],    p.hoop_stress, p.radial_stress,
                           p.axial_stress,        p.plastic_strain, p.temperature, p.damage};
-      const auto f = s.fields();
-      std::copy(f.begin(), f.end(), fields.begin() + t * TracerState::kFields);
+      mine.push_back({m->tracer, 8ull * m->cell + unsigned(m->point), m->weight, s.fields()});
     }
   }
-  MPI_Allreduce(MPI_IN_PLACE, fields.data(), static_cast<int>(fields.size()), MPI_DOUBLE, MPI_SUM,
-                comm_);
-  std::array<TracerState, kTracers> states;
-  for (int t = 0; t < kTracers; ++t)
-    states[t] = TracerState::from(&fields[t * TracerState::kFields]);
-  return states;
+  const int bytes = static_cast<int>(mine.size() * sizeof(TracerRecord));
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm_, &rank);
+  MPI_Comm_size(comm_, &size);
+  std::vector<int> counts(size, 0), offsets(size, 0);
+  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<TracerRecord> all(
+      rank == 0 ? (offsets[size - 1] + counts[size - 1]) / sizeof(TracerRecord) : 0);
+  MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0,
+              comm_);
+  return all;
 }
 
 std::string ExplicitModel::write_mesh(const std::string& dir, unsigned int index) const {

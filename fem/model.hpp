@@ -130,18 +130,21 @@ class ExplicitModel {
   std::vector<ElementPiece> element_pieces() const;
   /// Quadrature-point samples of this rank's non-eroded elements.
   std::vector<PointSample> point_samples() const;
-  /// A quadrature point by its element's coarse cell number and its index.
-  struct PointId {
+  /// A tracer's member on this rank (run_support/tracers.hpp): a quadrature point by its
+  /// element's coarse cell number and its index, and its weight m_q W [kg].
+  struct TracerMember {
     unsigned cell = 0;
     int point = 0;
+    int tracer = 0;
+    double weight = 0;
   };
-  /// The quadrature point nearest to each target in the initial configuration, the same on all
-  /// ranks (collective; ties: the lowest cell and point).
-  std::array<PointId, kTracers> nearest_points(
-      const std::array<TracerTarget, kTracers>& targets) const;
-  /// The current state of those points, on all ranks (collective; an eroded element's point:
-  /// zeros).
-  std::array<TracerState, kTracers> point_states(const std::array<PointId, kTracers>& ids) const;
+  /// The quadrature points of this rank's elements within 2 l of each target in the initial
+  /// configuration (l: the filter length [m]), sorted by cell.
+  std::vector<TracerMember> tracer_members(const std::array<TracerTarget, kTracers>& targets,
+                                           double l) const;
+  /// The members' current states, every rank's gathered on rank 0 (collective; the other ranks
+  /// get none; an eroded element's points are left out).
+  std::vector<TracerRecord> tracer_records(const std::vector<TracerMember>& members) const;
   /// Mesh in the current configuration: `dir/mesh_NNNN.pvtu` (+ .vtu per rank), eroded
   /// elements left out; returns the .pvtu name.
   std::string write_mesh(const std::string& dir, unsigned int index) const;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -292,20 +293,26 @@ class FragmentOutput : public Output {
   ElementFragmentList last_;
 };
 
-/// tracers.csv (run_support/tracers.hpp): the quadrature points nearest to the ring's tracer
-/// targets at the start, written by rank 0 at the end.
+/// tracers.csv (run_support/tracers.hpp): each tracer the mass-weighted filter of the
+/// quadrature points that started within 2 l of its target (the reference configuration, so a
+/// restart finds the same members), written by rank 0 at the end.
 class TracerOutput : public Output {
  public:
-  TracerOutput(fs::path file, bool root, const RingDimensions& ring)
-      : file_(std::move(file)), root_(root), targets_(tracer_targets(ring)) {}
+  TracerOutput(fs::path file, bool root, const RingDimensions& ring, double filter_length)
+      : file_(std::move(file)),
+        root_(root),
+        targets_(tracer_targets(ring)),
+        filter_length_(filter_length) {}
 
   void start(const ExplicitModel& model) override {
-    ids_ = model.nearest_points(targets_);
     text_ << tracer_header() << '\n';
     at_history_time(model);
   }
   void at_history_time(const ExplicitModel& model) override {
-    const std::array<TracerState, kTracers> states = model.point_states(ids_);
+    if (!members_) members_ = model.tracer_members(targets_, filter_length_);
+    const std::array<TracerState, kTracers> states =
+        average_tracer_records(model.tracer_records(*members_));
+    if (!root_) return;
     for (int t = 0; t < kTracers; ++t)
       write_tracer_line(text_, model.time(), targets_[t].name, states[t]);
   }
@@ -315,26 +322,22 @@ class TracerOutput : public Output {
     f.stream() << text_.str();
     f.commit();
   }
-  void transfer(Archive& a) override {
-    transfer_text(a, text_);
-    for (ExplicitModel::PointId& id : ids_) {
-      a.io(id.cell);
-      a.io(id.point);
-    }
-  }
+  void transfer(Archive& a) override { transfer_text(a, text_); }
 
  private:
   fs::path file_;
   bool root_;
   std::array<TracerTarget, kTracers> targets_;
-  std::array<ExplicitModel::PointId, kTracers> ids_{};
+  double filter_length_;                                             ///< [m]
+  std::optional<std::vector<ExplicitModel::TracerMember>> members_;  ///< this rank's
   std::ostringstream text_;
 };
 
 }  // namespace
 
 OutputList fem_outputs(const fs::path& directory, bool write_points, MPI_Comm comm,
-                       const std::optional<RingDimensions>& tracer_ring) {
+                       const std::optional<RingDimensions>& tracer_ring,
+                       double tracer_filter_length) {
   const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
   OutputList list;
   list.push_back(std::make_unique<HistoryOutput>(directory, root));
@@ -342,7 +345,8 @@ OutputList fem_outputs(const fs::path& directory, bool write_points, MPI_Comm co
   list.push_back(std::make_unique<FragmentOutput>(directory, comm));
   if (write_points) list.push_back(std::make_unique<PointsOutput>(directory / "points.csv", comm));
   if (tracer_ring) {
-    list.push_back(std::make_unique<TracerOutput>(directory / "tracers.csv", root, *tracer_ring));
+    list.push_back(std::make_unique<TracerOutput>(directory / "tracers.csv", root, *tracer_ring,
+                                                  tracer_filter_length));
   }
   return list;
 }

@@ -39,6 +39,7 @@ using OutputList = std::vector<std::unique_ptr<Output>>;
 /// history.csv, the mesh series and (if `write_points`) points.csv, in this order.
 /// `tracer_ring`: also tracers.csv, the tracer points of that ring (run_support/tracers.hpp).
 OutputList fem_outputs(const std::filesystem::path& directory, bool write_points, MPI_Comm comm,
-                       const std::optional<RingDimensions>& tracer_ring = std::nullopt);
+                       const std::optional<RingDimensions>& tracer_ring = std::nullopt,
+                       double tracer_filter_length = 0);
 
 }  // namespace ringfrag::fem

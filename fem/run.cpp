@@ -110,7 +110,7 @@ FemRun::FemRun(const RunOptions& options, MPI_Comm comm)
   if (scene_.end_pressure) model_->set_end_pressure(scene_.end_pressure);
   if (scene_.recorded_load) model_->set_recorded_load(scene_.recorded_load);
   describe(parameters);
-  outputs_ = fem_outputs(dir_, write_points, comm, scene_.tracer_ring);
+  outputs_ = fem_outputs(dir_, write_points, comm, scene_.tracer_ring, scene_.tracer_filter_length);
 }
 
 void FemRun::describe(const Parameters& parameters) const {

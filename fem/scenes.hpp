@@ -27,6 +27,7 @@ struct Scene {
   std::shared_ptr<const RecordedRingLoad> recorded_load;  ///< none: no body load
   /// The ring whose tracer points the run follows (tracers.csv); none for other bodies.
   std::optional<RingDimensions> tracer_ring;
+  double tracer_filter_length = 0;  ///< `ring/tracer filter length` [m] (run_support/tracers.hpp)
   Vector3 initial_velocity = Vector3::Zero();
   double element_size = 0;       ///< [m]
   double end_time = 0;           ///< [s]

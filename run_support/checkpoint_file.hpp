@@ -33,8 +33,9 @@ class Parameters;
 /// the imperfection field's strength_factor. 10: SPH ghosts hold only the arrays a neighbour is
 /// read for (the real particles' own arrays have n_real entries), and the neighbour candidate
 /// lists are stored chunk by chunk. 11: with a material's viscosity reconstruction the ghosts
-/// hold the velocity gradient too.
-constexpr std::uint32_t kCheckpointFormat = 11;
+/// hold the velocity gradient too. 12: the FE tracers keep no point ids (their members come
+/// from the reference configuration).
+constexpr std::uint32_t kCheckpointFormat = 12;
 
 /// What a checkpoint belongs to: a restart needs all of it to match.
 struct CheckpointIdentity {

@@ -229,7 +229,7 @@ struct Particles {
 
   /// The arrays of the real particles only (n_real entries): their rates, pressure, velocity
   /// gradient, constitutive history and surface normal, read of the particle itself only (the
-  /// tracers take their neighbours' history from Simulation::neighbour_histories); without bonds
+  /// tracers read each member on its own rank, sph/scene_outputs.cpp); without bonds
   /// also the bonds' fields and the initial position; the velocity gradient only where no
   /// material reconstructs its viscosity (ghosts_carry_velocity_gradient). A ghost of the 1:1 or
   /// 10:1 ring without them holds 480 bytes less (issue 18: a rank's ghosts are a third of its

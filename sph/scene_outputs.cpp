@@ -7,6 +7,8 @@
 #include <functional>
 #include <numeric>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "run_support/ring_dimensions.hpp"
 #include "run_support/tracers.hpp"
@@ -150,26 +152,47 @@ class BorePressureOutput : public Output<3> {
   double interval_start_ = 0, last_time_ = 0;  ///< [s]
 };
 
-/// tracers.csv (run_support/tracers.hpp): the ring particles nearest to the tracer targets at
-/// the start, followed by global id; the owner of each writes its state into a sum over ranks.
+/// The bytes of a vector of plain records, and back.
+template <class T>
+std::vector<char> record_bytes(const std::vector<T>& records) {
+  std::vector<char> bytes(records.size() * sizeof(T));
+  if (!bytes.empty()) std::memcpy(bytes.data(), records.data(), bytes.size());
+  return bytes;
+}
+template <class T>
+std::vector<T> records_of(const std::vector<char>& bytes) {
+  std::vector<T> records(bytes.size() / sizeof(T));
+  if (!records.empty()) std::memcpy(records.data(), bytes.data(), bytes.size());
+  return records;
+}
+
+/// tracers.csv (run_support/tracers.hpp): each tracer the mass-weighted filter of the ring
+/// particles that started within 2 l of its target, fixed at the start (the scene as built, also
+/// on a restart) and known to every rank, so a particle is found wherever it has migrated. Each
+/// rank hands its members' states to rank 0, which averages them in (tracer, id) order.
 class TracerOutput : public Output<3> {
  public:
   explicit TracerOutput(const OutputContext<3>& c)
       : targets_(tracer_targets(read_ring_dimensions(c.parameters))),
         file_(c.ranks, c.directory / "tracers.csv") {
+    const double l = read_tracer_filter_length(c.parameters);
     const Particles<3>& p = c.simulation.particles();
-    for (int t = 0; t < kTracers; ++t) {
-      double nearest = INFINITY;
-      std::uint64_t id = 0;
-      for (std::size_t a = 0; a < p.n_real; ++a) {
-        if (p.role[a] != Role::ring) continue;
-        const Vec<3>& x = p.position[a];
-        const double d = distance_to(targets_[t], x[0], x[1], x[2]);
-        if (d < nearest || (d == nearest && p.id[a] < id)) nearest = d, id = p.id[a];
+    std::vector<Member> mine;
+    for (std::size_t a = 0; a < p.n_real; ++a) {
+      if (p.role[a] != Role::ring) continue;
+      const Vec<3>& x = p.position[a];
+      for (int t = 0; t < kTracers; ++t) {
+        const double w = tracer_filter_weight(distance_to(targets_[t], x[0], x[1], x[2]), l);
+        if (w > 0) mine.push_back({p.id[a], t, p.mass[a] * w});
       }
-      c.ranks.min_with_tag(nearest, id);
-      ids_[t] = id;
     }
+    std::vector<int> sizes;
+    std::vector<char> all = c.ranks.gather(record_bytes(mine), sizes);
+    c.ranks.broadcast(all);
+    members_ = records_of<Member>(all);
+    std::sort(members_.begin(), members_.end(), [](const Member& a, const Member& b) {
+      return std::tie(a.id, a.tracer) < std::tie(b.id, b.tracer);
+    });
   }
 
   void start(const Simulation<3>& sim) override {
@@ -178,20 +201,20 @@ class TracerOutput : public Output<3> {
   }
   void at_history_time(const Simulation<3>& sim) override {
     const Particles<3>& p = sim.particles();
-    const std::vector<std::array<double, 3>> histories = sim.neighbour_histories();
-    std::vector<double> fields(kTracers * TracerState::kFields, 0.0);
+    std::vector<TracerRecord> records;
     for (std::size_t a = 0; a < p.n_real; ++a) {
-      for (int t = 0; t < kTracers; ++t) {
-        if (p.id[a] != ids_[t] || !p.active[a]) continue;
-        const std::array<double, TracerState::kFields> f = state_around(sim, histories, a).fields();
-        std::copy(f.begin(), f.end(), fields.begin() + t * TracerState::kFields);
-      }
+      if (p.role[a] != Role::ring || !p.active[a]) continue;
+      auto [first, last] =
+          std::equal_range(members_.begin(), members_.end(), Member{p.id[a], 0, 0},
+                           [](const Member& x, const Member& y) { return x.id < y.id; });
+      for (auto m = first; m != last; ++m)
+        records.push_back({m->tracer, m->id, m->weight, state_of(sim, a).fields()});
     }
-    Ranks::world().sum(fields.data(), static_cast<int>(fields.size()));
-    for (int t = 0; t < kTracers; ++t) {
-      write_tracer_line(file_.stream(), sim.time(), targets_[t].name,
-                        TracerState::from(&fields[t * TracerState::kFields]));
-    }
+    std::vector<int> sizes;
+    const std::array<TracerState, kTracers> states = average_tracer_records(
+        records_of<TracerRecord>(Ranks::world().gather(record_bytes(records), sizes)));
+    for (int t = 0; t < kTracers; ++t)
+      write_tracer_line(file_.stream(), sim.time(), targets_[t].name, states[t]);
   }
   void finish(const Simulation<3>&, const FragmentList<3>&, RunStatus, JsonObject&) override {
     file_.commit();
@@ -199,51 +222,31 @@ class TracerOutput : public Output<3> {
   void transfer(Archive& a) override { file_.transfer(a); }
 
  private:
-  /// The SPH field at tracer particle a (Shepard-normalised kernel average over a and its ring
-  /// neighbours, sum V_b f_b W_ab / sum V_b W_ab): a single particle's stress is noisy
-  /// (neighbouring particles of the 1:1 ring differ by 1-3 GPa at mid-wall), the field is what an
-  /// FE point compares with. The stress is projected on a's radial and hoop directions;
-  /// `histories` are Simulation::neighbour_histories().
-  static TracerState state_around(const Simulation<3>& sim,
-                                  const std::vector<std::array<double, 3>>& histories,
-                                  std::size_t a) {
+  struct Member {
+    std::uint64_t id;     ///< global particle id
+    std::int32_t tracer;  ///< index into targets_
+    double weight;        ///< m W at the start [kg]
+  };
+
+  /// Particle a's own state, its stress on its own radial and hoop directions.
+  static TracerState state_of(const Simulation<3>& sim, std::size_t a) {
     const Particles<3>& p = sim.particles();
-    const Kernel<3> kernel(sim.settings().kernel);
-    const NeighbourSearch<3>& search = sim.neighbours();
     const Vec<3>& x = p.position[a];
     const double r = std::hypot(x[0], x[1]);
     const Vec<3> radial(x[0] / r, x[1] / r, 0), hoop(-x[1] / r, x[0] / r, 0);
-    double weight_sum = 0, sums[6] = {0, 0, 0, 0, 0, 0};
-    auto add = [&](std::size_t b, double distance) {
-      if (p.role[b] != Role::ring) return;
-      const double w =
-          p.mass[b] / p.density[b] *
-          kernel.value(distance, 0.5 * (p.smoothing_length[a] + p.smoothing_length[b]));
-      const double values[6] = {hoop.dot(p.stress[b] * hoop),
-                                radial.dot(p.stress[b] * radial),
-                                p.stress[b](2, 2),
-                                histories[b][0],
-                                histories[b][1],
-                                histories[b][2]};
-      for (int k = 0; k < 6; ++k) sums[k] += w * values[k];
-      weight_sum += w;
-    };
-    add(a, 0.0);
-    for (std::size_t k = search.begin(a); k < search.end(a); ++k) {
-      const std::uint32_t b = search.neighbour_data()[k];
-      add(b, std::sqrt(squared_distance<3>(p.position[a].data(), p.position[b].data())));
-    }
-    TracerState s;
-    s.radius = r;
-    s.height = x[2];
-    double* fields[6] = {&s.hoop_stress,    &s.radial_stress, &s.axial_stress,
-                         &s.plastic_strain, &s.temperature,   &s.damage};
-    for (int k = 0; k < 6; ++k) *fields[k] = sums[k] / weight_sum;
-    return s;
+    const MaterialState& h = p.history[a];
+    return {r,
+            x[2],
+            hoop.dot(p.stress[a] * hoop),
+            radial.dot(p.stress[a] * radial),
+            p.stress[a](2, 2),
+            h.plastic_strain,
+            h.temperature,
+            h.damage};
   }
 
   std::array<TracerTarget, kTracers> targets_;
-  std::array<std::uint64_t, kTracers> ids_{};  ///< global ids of the tracer particles
+  std::vector<Member> members_;  ///< every tracer's members, by id
   RankZeroFile file_;
 };
 

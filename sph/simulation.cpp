@@ -461,20 +461,6 @@ void Simulation<dim>::refresh_ghosts(GhostUpdate changed) {
 }
 
 template <int dim>
-std::vector<std::array<double, 3>> Simulation<dim>::neighbour_histories() const {
-  std::vector<std::array<double, 3>> values(p_.size(), {0, 0, 0});
-  for (std::size_t a = 0; a < p_.n_real; ++a) {
-    const MaterialState& h = p_.history[a];
-    values[a] = {h.plastic_strain, h.temperature, h.damage};
-  }
-  if (decomposition_) decomposition_->copy_to_remote_ghosts(values);
-  for (std::size_t g = first_boundary_ghost(); g < p_.size(); ++g) {
-    values[g] = values[static_cast<std::size_t>(p_.ghost_source[g])];  // a real or remote one
-  }
-  return values;
-}
-
-template <int dim>
 void Simulation<dim>::compute_summation_density() {
   if (!settings_.fluid_summation_density) return;
   const std::size_t n = p_.n_real;

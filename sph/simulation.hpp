@@ -273,10 +273,6 @@ class Simulation {
   /// Sorts the real particles by cell (locality) at the next rebuild of the neighbour
   /// candidates (a sort invalidates them); call between steps.
   void sort_by_cell();
-  /// Plastic strain, temperature and damage of every particle slot, ghosts included (a ghost
-  /// has no constitutive history of its own, Particles::for_each_own_field): what the tracers'
-  /// kernel averages read of a neighbour. Collective.
-  std::vector<std::array<double, 3>> neighbour_histories() const;
 
   /// Wall time spent per part [s]: neighbour search, rates + forces, material update, other.
   struct Profile {

@@ -5,6 +5,7 @@
 
 #include "fem/scenes.hpp"
 #include "run_support/ring_dimensions.hpp"
+#include "run_support/tracers.hpp"
 #include "shared_materials/bore_pressure.hpp"
 #include "shared_materials/ring_load_table.hpp"
 
@@ -20,6 +21,7 @@ Scene ring_pressure(const Parameters& p) {
   const int around = static_cast<int>(p.get_integer("fem/elements around", 0, 0, 100000));
   s.mesh = ring_mesh(d.inner_radius, d.outer_radius, d.height, s.element_size, around);
   s.tracer_ring = d;
+  s.tracer_filter_length = read_tracer_filter_length(p);
   // The ring stands on z = 0 and the initiation point lies `charge extension left` below it,
   // as in the SPH scene. V = (r / r_face0)^2 for each bore face: the ratio of its current to
   // its initial radius, so the faceted bore starts at V = 1 exactly.

@@ -338,12 +338,6 @@ void DomainDecomposition<dim>::copy_to_remote_ghosts(std::vector<std::uint64_t>&
   copy_values_to_remote_ghosts(values);
 }
 
-template <int dim>
-void DomainDecomposition<dim>::copy_to_remote_ghosts(
-    std::vector<std::array<double, 3>>& values) const {
-  copy_values_to_remote_ghosts(values);
-}
-
 template class DomainDecomposition<1>;
 template class DomainDecomposition<2>;
 template class DomainDecomposition<3>;

@@ -80,10 +80,8 @@ class DomainDecomposition {
 
   /// Copies `values` of the real particles (one per particle slot, ghosts included) to this
   /// rank's copies of other ranks' particles, from their owners; the lists are those of the last
-  /// redistribute. Collective. (Values the ghost refresh does not carry: fragment labels, the
-  /// tracers' neighbour histories.)
+  /// redistribute. Collective. (Values the ghost refresh does not carry: fragment labels.)
   void copy_to_remote_ghosts(std::vector<std::uint64_t>& values) const;
-  void copy_to_remote_ghosts(std::vector<std::array<double, 3>>& values) const;
 
   std::size_t remote_ghosts() const { return remote_count_; }
   const Ranks& ranks() const { return ranks_; }

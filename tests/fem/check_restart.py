@@ -5,7 +5,7 @@
 
 Independent value: the uninterrupted run on the same rank count. A restart integrates the same
 equations from the same state in the same order, so history.csv, fragment_count.csv, fragments.csv,
-mesh/mesh.pvd, the last mesh file of each rank and summary.json's physics numbers (not its wall times) must be
+tracers.csv, mesh/mesh.pvd, the last mesh file of each rank and summary.json's physics numbers (not its wall times) must be
 byte-identical. The reference runs write no checkpoints, so this also shows that writing one
 changes nothing.
 
@@ -45,10 +45,11 @@ def command(exe, case, out, ranks, *extra):
 
 
 def last_meshes(directory):
-    """history.csv, the fragment lists, the series file and the last mesh file of every rank."""
+    """history.csv, the fragment lists, the tracers, the series file and the last mesh file of
+    every rank."""
     meshes = sorted(p.name for p in (directory / "mesh").glob("mesh_*.vtu"))
     last = [m for m in meshes if m.startswith(meshes[-1][:len("mesh_0000")])]
-    return ["history.csv", "fragment_count.csv", "fragments.csv", "mesh/mesh.pvd",
+    return ["history.csv", "fragment_count.csv", "fragments.csv", "tracers.csv", "mesh/mesh.pvd",
             *(f"mesh/{m}" for m in last)]
 
 
