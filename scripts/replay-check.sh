@@ -33,7 +33,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   cmake --build build -j"$(nproc)" --target ringfrag-sph ringfrag-fem >/dev/null
 threads="${RINGFRAG_THREADS:-2}"
 ranks="${RINGFRAG_RANKS:-2}"
-out=out/replay_check/h${size}_t${end}_${damage}
+out=${RINGFRAG_REPLAY_OUT:-out/replay_check/h${size}_t${end}_${damage}}
 options=(--end-time "$end")
 [ "$damage" = case ] || options+=(--set "steel/damage=$damage")
 integration="${RINGFRAG_FE_INTEGRATION:-full}"

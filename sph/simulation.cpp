@@ -613,10 +613,12 @@ void Simulation<dim>::compute_rates() {
       gradient.template topLeftCorner<dim, dim>() = velocity_sum;
     }
     const double rho = p_.density[a];
+    const bool corrected = settings_.momentum_correction && strength;
+    if (corrected) correct_momentum(a, s);
     p_.velocity_gradient[a] = gradient;
     if (correction == RateCorrection::divergence || correction == RateCorrection::vacuum) {
       p_.velocity_gradient[a].template topLeftCorner<dim, dim>() =
-          velocity_sum;  // rate uncorrected
+          surface_strain_rate(a, velocity_sum, correction);
     }
     // Eq. 1, continuity. Fluids (the products) sum over all neighbours, as the study writes it:
     // consistent with the energy equation's work on the other material (with same-material
@@ -625,8 +627,6 @@ void Simulation<dim>::compute_rates() {
     // motion in it, the steel at the bore dilated, went into tension and failed in the first
     // microseconds (18 % of the 1:1 ring failed by 10 us, against 4 % this way).
     p_.density_rate[a] = -rho * gradient.trace() + density_diffusion(a, s.density_laplacian);
-    const bool corrected = settings_.momentum_correction && strength;
-    if (corrected) correct_momentum(a, s);
     if (energy) {  // (the trapezoidal energy equation's rate, and its power for the correction)
       stress_power_[a].setZero();
       stress_power_[a].template topLeftCorner<dim, dim>() = weighted / (rho * rho);
@@ -636,6 +636,18 @@ void Simulation<dim>::compute_rates() {
     }
     max_mu_[a] = s.max_mu;
   }
+}
+
+template <int dim>
+Eigen::Matrix<double, dim, dim, Eigen::RowMajor> Simulation<dim>::surface_strain_rate(
+    std::size_t a, const Eigen::Matrix<double, dim, dim, Eigen::RowMajor>& uncorrected,
+    RateCorrection correction) const {
+  // Where the products fill the support (the interface's divergence) M_all ~ I: Eq. 1's rate.
+  if (correction != RateCorrection::vacuum ||
+      settings_.surface_strain_rate == SurfaceStrainRate::uncorrected) {
+    return uncorrected;
+  }
+  return uncorrected * p_.kernel_correction[a].template topLeftCorner<dim, dim>();
 }
 
 template <int dim>

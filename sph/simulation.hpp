@@ -113,6 +113,8 @@ struct Boundaries {
 
 /// The `interface gradient correction` of SimulationSettings.
 enum class InterfaceCorrection { off, full, divergence };
+/// The `surface strain rate` of SimulationSettings.
+enum class SurfaceStrainRate { uncorrected, momentum_correction };
 
 struct SimulationSettings {
   KernelType kernel = KernelType::cubic_spline;
@@ -151,6 +153,14 @@ struct SimulationSettings {
   /// 1's). Still antisymmetric per pair: momentum is conserved. Eq. 1's sums at a free face
   /// carry only M_tt of the hoop stress' curvature force (docs/sph.md, "The hoop force").
   bool momentum_correction = false;
+  /// With the divergence and momentum corrections: the strain rate (the whole velocity gradient
+  /// the material update reads) of a strength particle in a surface layer. `uncorrected`: Eq.
+  /// 1's, which a cut support reads at its kernel moment (along a face ~0.8 of the motion's
+  /// rate, across it ~0.5, and less as the thinning wall falls inside one support);
+  /// `momentum correction`: Eq. 1's times the momentum correction's L (M_s^-1 with M_s's
+  /// eigenvalues raised to 0.75), the rate whose power the corrected energy equation books.
+  /// docs/sph.md, "The surface strain rate".
+  SurfaceStrainRate surface_strain_rate = SurfaceStrainRate::uncorrected;
   /// Verlet skin of the neighbour candidates, as a fraction of the largest kernel support: the
   /// candidate lists (and ghosts) are rebuilt only when a particle has moved (plus grown its h)
   /// by more than half the skin; 0 rebuilds every step. The neighbours are the same either way.
@@ -404,6 +414,12 @@ class Simulation {
   /// The momentum correction of particle a after its rates loop: its kernel_correction L
   /// (settings_.momentum_correction; its stress power: momentum_correction_power)
   void correct_momentum(std::size_t a, const RateSums<dim>& s);
+  /// The velocity gradient the material update of a strength particle reads where its
+  /// continuity equation takes a corrected divergence (settings_.surface_strain_rate; needs
+  /// its kernel_correction computed first).
+  Eigen::Matrix<double, dim, dim, Eigen::RowMajor> surface_strain_rate(
+      std::size_t a, const Eigen::Matrix<double, dim, dim, Eigen::RowMajor>& uncorrected,
+      RateCorrection correction) const;
   RateCorrection rate_correction(bool strength, int other_material_neighbours) const;
   /// -max(p_a, 0) times the other materials' pair power (interface_pressure_contact), which it
   /// keeps for the trapezoidal correction; 0 otherwise

@@ -167,6 +167,17 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
       select_by_name("interface gradient correction", interface, {"off", "full", "divergence"}));
   s.divergence_correction = parameters.get_bool("divergence correction", false);
   s.momentum_correction = parameters.get_bool("momentum correction", false);
+  // uncorrected | momentum correction: docs/sph.md, "The surface strain rate"
+  const std::string surface_rate = parameters.get_string("surface strain rate", "uncorrected");
+  s.surface_strain_rate = static_cast<SurfaceStrainRate>(
+      select_by_name("surface strain rate", surface_rate, {"uncorrected", "momentum correction"}));
+  if (s.surface_strain_rate == SurfaceStrainRate::momentum_correction &&
+      (!s.divergence_correction || !s.momentum_correction || s.gradient_correction)) {
+    throw InputError(
+        "surface strain rate = momentum correction reads the momentum correction's L in the "
+        "surface layers the divergence correction finds: it needs 'divergence correction = "
+        "true', 'momentum correction = true' and 'gradient correction = false'");
+  }
   s.neighbour_skin = parameters.get_double_in("neighbour skin", 0.15, 0.0, 1.0);
   s.strength_cost_weight = parameters.get_double_in("strength cost weight", 1.5, 0.1, 100.0);
   s.artificial_stress_across_materials =

@@ -102,7 +102,14 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
 ///   the replayed 1:1 ring follows the FE on the same load within 0.6 % (1.9 % before) and
 ///   carries 1.04-1.05 of its flow stress, and its two-sided linear term holds the wall together
 ///   without the artificial stress, which had taken 6 % of the hoop force (docs/sph.md, "The
-///   viscosity in plastic flow").
+///   viscosity in plastic flow");
+/// - with both surface corrections, the surface layers' strain rate read with the momentum
+///   correction's L (`surface strain rate`): uncorrected, a face layer read its hoop and axial
+///   rates at ~0.8 and an edge at ~0.65 of the motion's, and accumulated less plastic strain
+///   than its own hoop strain (0.31 against 0.55 at the outer top corner at 60 us); corrected,
+///   the 1:1 ring's first separation comes with the FE's on the same load (75 us both, 85 us
+///   before) and the velocity L2 to it falls from 3.2 to 1.0 % (docs/sph.md, "The surface
+///   strain rate").
 Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
@@ -117,6 +124,10 @@ Parameters with_ring_numerics(const Parameters& p) {
     set_default(copy, "steel/sph/viscosity reconstruction", "linear");
     set_default(copy, "steel/sph/artificial stress", "0");
   }
+  const bool corrections = copy.get_bool("divergence correction", false) &&
+                           copy.get_bool("momentum correction", false) &&
+                           !copy.get_bool("gradient correction", true);
+  if (corrections) set_default(copy, "surface strain rate", "momentum correction");
   return copy;
 }
 

@@ -502,6 +502,44 @@ Cloud hoop_ring(int layers, double hoop_stress, double radial_speed) {
   return c;
 }
 
+TEST(PairSums, TheMomentumCorrectionsLReadsTheSurfaceLayersHoopRate) {
+  // A free ring of 4 x 4 particles expanding at v_r: every material line along the hoop
+  // stretches at v_r / r (the hoop rate of the motion, exactly). Eq. 1's velocity sum reads it
+  // through the kernel moment along the hoop, M_tt (~ 0.8 in a face layer, ~ 0.65 on an edge,
+  // docs/sph.md "The hoop force"), so the surface particles' material saw 0.6-0.8 of their
+  // strain rate. Read with the momentum correction's L (`surface strain rate = momentum
+  // correction`): the face layers' hoop rate in full, the edges' to ~ 0.65 / 0.75 = 0.87 (L's
+  // eigenvalues are capped at 4/3).
+  const double radial_speed = 300;  // [m/s]
+  Cloud c = hoop_ring(4, 1e9, radial_speed);
+  const PairInputs<3> in = c.inputs();
+  double worst_plain = 1, worst_face = 1, worst_edge = 1, best = 0;
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+    const Eigen::Matrix3d velocity_sum = Eigen::Matrix3d::Map(&s.velocity_sum[0][0]).transpose();
+    const Eigen::Matrix3d L = momentum_correction<3>(
+        MomentBlock<3>(Eigen::Map<const MomentBlock<3>>(&s.filled_moment[0][0])));
+    const Eigen::Vector3d x = c.x(a);
+    const double r = x.head<2>().norm();
+    const Eigen::Vector3d e_t(-x[1] / r, x[0] / r, 0);
+    const double hoop_rate = radial_speed / r;
+    const double plain = e_t.dot(velocity_sum * e_t) / hoop_rate;
+    const double corrected = e_t.dot(velocity_sum * L * e_t) / hoop_rate;
+    const int layer = static_cast<int>(std::lround(r / 1e-3 - 10.5)),
+              level = static_cast<int>(std::lround(x[2] / 1e-3 - 0.5));
+    const bool edge = (layer == 0 || layer == 3) && (level == 0 || level == 3);
+    worst_plain = std::min(worst_plain, plain);
+    (edge ? worst_edge : worst_face) = std::min(edge ? worst_edge : worst_face, corrected);
+    best = std::max(best, corrected);
+  }
+  // Measured: plain 0.62 at the worst edge; corrected >= 0.975 in the faces, >= 0.83 on the
+  // edges (their M_tt ~ 0.62), <= 1.02 anywhere.
+  EXPECT_LT(worst_plain, 0.7);
+  EXPECT_GT(worst_face, 0.95);
+  EXPECT_GT(worst_edge, 0.8);
+  EXPECT_LT(best, 1.05);
+}
+
 TEST(PairSums, TheMomentumCorrectionCarriesAFreeRingsWholeHoopForce) {
   // A ring in hoop tension s is pulled in by its curvature: the radial force on it is
   // -int s / r dV (integrate div sigma . e_r by parts: grad e_r = e_t (x) e_t / r, and the
