@@ -7,10 +7,10 @@
 // `ring/tracer filter length`). Its state at each history time is the members' weighted mean
 // (position included), summed in the order of (tracer, member key), so tracers.csv does not
 // depend on the rank count. Both solvers then report the same filtered field of the same
-// material, whatever their particle spacing or mesh: before 2026-12-25 each took its one point
-// nearest to the target, and these lay up to 0.8 mm apart at 1.5 mm (an SPH particle, smoothed
-// over its own kernel of 2.25 mm, against an FE Gauss point), where the plastic strain changes by
-// 0.03 per mm across the wall.
+// material, whatever their particle spacing or mesh: until 2026-12-24 (session 20) each took its
+// one point nearest to the target, and these lay up to 0.8 mm apart at 1.5 mm (an SPH particle,
+// smoothed over its own kernel of 2.25 mm, against an FE Gauss point), where the plastic strain
+// changes by 0.03 per mm across the wall.
 #pragma once
 
 #include <algorithm>

@@ -97,6 +97,25 @@ TEST(RingLayouts, AMaterialsOwnSmoothingLengthFactorSetsItsParticlesH) {
                InputError);
 }
 
+TEST(RingScene, SurfaceLayersReadTheirStrainRateWithTheMomentumCorrection) {
+  // The rings' default with both surface corrections (docs/sph.md, "The surface strain rate");
+  // without the momentum correction there is no L to read it with: Eq. 1's rate, and asking
+  // for the corrected one is refused.
+  EXPECT_EQ(scene3("ring pressure", 3e-3).settings.surface_strain_rate,
+            SurfaceStrainRate::momentum_correction);
+  EXPECT_EQ(scene3("ring", 3e-3).settings.surface_strain_rate,
+            SurfaceStrainRate::momentum_correction);
+  EXPECT_EQ(scene3("ring pressure", 3e-3, "set momentum correction = false\n")
+                .settings.surface_strain_rate,
+            SurfaceStrainRate::uncorrected);
+  EXPECT_THROW(scene3("ring pressure", 3e-3,
+                      "set momentum correction = false\nset surface strain rate = momentum "
+                      "correction\n"),
+               InputError);
+  EXPECT_EQ(scene3("taylor bar", 3e-3).settings.surface_strain_rate,
+            SurfaceStrainRate::uncorrected);
+}
+
 /// Fraction of the steel particles whose image under `map` (a symmetry of the cubic lattice
 /// about the axis) lies within 1 % of dx of a steel particle.
 double symmetric_fraction(const Particles<3>& p, double dx,
