@@ -43,8 +43,8 @@ MomentBlock<dim> surface_moment(const MomentBlock<dim>& all) {
 /// (Simulation::flag_artificial_stress), and the ring carries 0.96-0.985 of its hoop force
 /// (`compare/hoop_force.py`; docs/sph.md, "The hoop force").
 template <int dim>
-Tensor3 momentum_correction(const MomentBlock<dim>& all) {
-  constexpr double smallest_eigenvalue = 0.75, smallest_det = 0.05;
+Tensor3 momentum_correction(const MomentBlock<dim>& all, double smallest_eigenvalue = 0.75) {
+  constexpr double smallest_det = 0.05;
   Tensor3 correction = Tensor3::Identity();
   if (all.determinant() >= inside_det) return correction;  // surface_moment is I
   const MomentBlock<dim> moment = surface_moment<dim>(all);

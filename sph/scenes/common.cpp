@@ -167,6 +167,8 @@ SimulationSettings read_settings(const Parameters& parameters, double spacing) {
       select_by_name("interface gradient correction", interface, {"off", "full", "divergence"}));
   s.divergence_correction = parameters.get_bool("divergence correction", false);
   s.momentum_correction = parameters.get_bool("momentum correction", false);
+  s.momentum_correction_floor =
+      parameters.get_double_in("momentum correction floor", 0.75, 0.3, 1.0);
   // uncorrected | momentum correction: docs/sph.md, "The surface strain rate"
   const std::string surface_rate = parameters.get_string("surface strain rate", "uncorrected");
   s.surface_strain_rate = static_cast<SurfaceStrainRate>(
