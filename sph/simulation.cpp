@@ -653,9 +653,8 @@ Eigen::Matrix<double, dim, dim, Eigen::RowMajor> Simulation<dim>::surface_strain
 template <int dim>
 void Simulation<dim>::correct_momentum(std::size_t a, const RateSums<dim>& s) {
   using Block = Eigen::Matrix<double, dim, dim, Eigen::RowMajor>;
-  const Tensor3 correction =
-      momentum_correction<dim>(Block(Eigen::Map<const Block>(&s.filled_moment[0][0])),
-                               settings_.momentum_correction_floor);
+  const Tensor3 correction = momentum_correction<dim>(
+      Block(Eigen::Map<const Block>(&s.filled_moment[0][0])), settings_.momentum_correction_floor);
   p_.kernel_correction[a] = correction;
 }
 

@@ -153,8 +153,9 @@ struct SimulationSettings {
   /// 1's). Still antisymmetric per pair: momentum is conserved. Eq. 1's sums at a free face
   /// carry only M_tt of the hoop stress' curvature force (docs/sph.md, "The hoop force").
   bool momentum_correction = false;
-  /// The least eigenvalue of the surface moment the momentum correction inverts (L <= 1 /
-  /// floor): 0.75, the rubber rings' limit (docs/sph.md, "The hoop force").
+  /// `momentum correction floor`: the least eigenvalue of the surface moment the momentum
+  /// correction inverts (L <= 1 / floor). Default 0.75, the colliding rubber rings' limit (they
+  /// tore at 0.6); the steel rings' 0.6 (docs/sph.md, "The surface strain rate").
   double momentum_correction_floor = 0.75;
   /// With the divergence and momentum corrections: the strain rate (the whole velocity gradient
   /// the material update reads) of a strength particle in a surface layer. `uncorrected`: Eq.

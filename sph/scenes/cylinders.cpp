@@ -109,7 +109,10 @@ Parameters with_default_detonation_point(const Parameters& p, const std::string&
 ///   than its own hoop strain (0.31 against 0.55 at the outer top corner at 60 us); corrected,
 ///   the 1:1 ring's first separation comes with the FE's on the same load (75 us both, 85 us
 ///   before) and the velocity L2 to it falls from 3.2 to 1.0 % (docs/sph.md, "The surface
-///   strain rate").
+///   strain rate"); and the momentum correction's eigenvalues raised to 0.6, not 0.75 (`momentum
+///   correction floor`): at 0.75 the thinning wall passed on 0.88-0.94 of its hoop force and the
+///   ring decelerated less than the FE's on the same load (1.0-1.6 % L2 damage off, 0.3-0.8 %
+///   at 0.6), and at 0.879 mm it broke into 8 pieces, at 0.6 into the 1.5-mm ring's 7.
 Parameters with_ring_numerics(const Parameters& p) {
   Parameters copy = p;
   set_default(copy, "gradient correction", "false");
@@ -127,7 +130,10 @@ Parameters with_ring_numerics(const Parameters& p) {
   const bool corrections = copy.get_bool("divergence correction", false) &&
                            copy.get_bool("momentum correction", false) &&
                            !copy.get_bool("gradient correction", true);
-  if (corrections) set_default(copy, "surface strain rate", "momentum correction");
+  if (corrections) {
+    set_default(copy, "surface strain rate", "momentum correction");
+    set_default(copy, "momentum correction floor", "0.6");
+  }
   return copy;
 }
 

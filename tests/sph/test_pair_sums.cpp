@@ -553,47 +553,51 @@ TEST(PairSums, TheMomentumCorrectionCarriesAFreeRingsWholeHoopForce) {
   // conserves momentum (the pair term is antisymmetric), and its energy equation, S_a : sum
   // m_b (v_b - v_a) (x) L_a^T grad W (the own-material `own_weighted` read with L), returns the
   // forces' power exactly.
+  // With `momentum correction floor = 0.6` (the eigenvalues raised to 0.6 only, L <= 5/3) the
+  // edges' ~0.62 is corrected in full too: ~1.00 of the force.
   const double hoop_stress = 1e9, radial_speed = 300;  // [Pa], [m/s]
-  Cloud c = hoop_ring(4, hoop_stress, radial_speed);
-  const std::size_t n = c.size();
-  std::vector<double> corrected(9 * n);
-  std::vector<Eigen::Matrix3d> correction(n);
-  PairInputs<3> in = c.inputs();
-  for (std::size_t a = 0; a < n; ++a) {
-    const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
-    correction[a] = momentum_correction<3>(
-        MomentBlock<3>(Eigen::Map<const MomentBlock<3>>(&s.filled_moment[0][0])));
-    Eigen::Matrix3d::Map(&corrected[9 * a]) =
-        Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * a]) * correction[a].transpose();
+  for (const double floor : {0.75, 0.6}) {
+    Cloud c = hoop_ring(4, hoop_stress, radial_speed);
+    const std::size_t n = c.size();
+    std::vector<double> corrected(9 * n);
+    std::vector<Eigen::Matrix3d> correction(n);
+    PairInputs<3> in = c.inputs();
+    for (std::size_t a = 0; a < n; ++a) {
+      const RateSums<3> s = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+      correction[a] = momentum_correction<3>(
+          MomentBlock<3>(Eigen::Map<const MomentBlock<3>>(&s.filled_moment[0][0])), floor);
+      Eigen::Matrix3d::Map(&corrected[9 * a]) =
+          Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * a]) * correction[a].transpose();
+    }
+    in.corrected_stress_over_rho2 = corrected.data();
+    double exact = 0, plain = 0, with_correction = 0, power = 0, stress_power = 0, scale = 0;
+    Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < n; ++a) {
+      const Eigen::Vector3d x = c.x(a), e_r = Eigen::Vector3d(x[0], x[1], 0).normalized();
+      const Eigen::Matrix3d stress = Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * a]);
+      exact -= c.volume[a] * hoop_stress / x.head<2>().norm();
+      const ForceSums<3> s = force_sums<3>(in, a, c.begin[a], c.end[a]);
+      plain += c.mass[a] * e_r.dot(Eigen::Vector3d::Map(s.acceleration) +
+                                   stress * Eigen::Vector3d::Map(s.mass_gradient));
+      const ForceSums<3> t = corrected_force_sums<3>(in, a, c.begin[a], c.end[a]);
+      const Eigen::Vector3d acc =
+          Eigen::Vector3d::Map(t.acceleration) +
+          Eigen::Matrix3d::Map(&corrected[9 * a]) * Eigen::Vector3d::Map(t.mass_gradient);
+      with_correction += c.mass[a] * e_r.dot(acc);
+      momentum_rate += c.mass[a] * acc;
+      scale += c.mass[a] * acc.norm();
+      power += c.mass[a] * acc.dot(Eigen::Vector3d::Map(&c.velocity[3 * a]));
+      const RateSums<3> r = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
+      const Eigen::Matrix3d own = Eigen::Matrix3d::Map(&r.own_weighted[0][0]).transpose();
+      stress_power += c.mass[a] * (stress.cwiseProduct(own * correction[a])).sum();
+    }
+    EXPECT_LT(plain / exact, 0.9);
+    EXPECT_GT(plain / exact, 0.7);
+    EXPECT_NEAR(with_correction / exact, floor == 0.75 ? 0.97 : 1.0, 0.02) << "floor " << floor;
+    EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
+    EXPECT_NEAR(power + stress_power, 0.0, 1e-12 * std::abs(power));
+    EXPECT_GT(std::abs(power), 0.5 * std::abs(exact) * radial_speed);
   }
-  in.corrected_stress_over_rho2 = corrected.data();
-  double exact = 0, plain = 0, with_correction = 0, power = 0, stress_power = 0, scale = 0;
-  Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
-  for (std::size_t a = 0; a < n; ++a) {
-    const Eigen::Vector3d x = c.x(a), e_r = Eigen::Vector3d(x[0], x[1], 0).normalized();
-    const Eigen::Matrix3d stress = Eigen::Matrix3d::Map(&c.stress_over_rho2[9 * a]);
-    exact -= c.volume[a] * hoop_stress / x.head<2>().norm();
-    const ForceSums<3> s = force_sums<3>(in, a, c.begin[a], c.end[a]);
-    plain += c.mass[a] * e_r.dot(Eigen::Vector3d::Map(s.acceleration) +
-                                 stress * Eigen::Vector3d::Map(s.mass_gradient));
-    const ForceSums<3> t = corrected_force_sums<3>(in, a, c.begin[a], c.end[a]);
-    const Eigen::Vector3d acc =
-        Eigen::Vector3d::Map(t.acceleration) +
-        Eigen::Matrix3d::Map(&corrected[9 * a]) * Eigen::Vector3d::Map(t.mass_gradient);
-    with_correction += c.mass[a] * e_r.dot(acc);
-    momentum_rate += c.mass[a] * acc;
-    scale += c.mass[a] * acc.norm();
-    power += c.mass[a] * acc.dot(Eigen::Vector3d::Map(&c.velocity[3 * a]));
-    const RateSums<3> r = rate_sums<3, true>(in, a, c.begin[a], c.end[a]);
-    const Eigen::Matrix3d own = Eigen::Matrix3d::Map(&r.own_weighted[0][0]).transpose();
-    stress_power += c.mass[a] * (stress.cwiseProduct(own * correction[a])).sum();
-  }
-  EXPECT_LT(plain / exact, 0.9);
-  EXPECT_GT(plain / exact, 0.7);
-  EXPECT_NEAR(with_correction / exact, 0.97, 0.02);
-  EXPECT_LT(momentum_rate.norm(), 1e-12 * scale);
-  EXPECT_NEAR(power + stress_power, 0.0, 1e-12 * std::abs(power));
-  EXPECT_GT(std::abs(power), 0.5 * std::abs(exact) * radial_speed);
 }
 
 /// The viscous acceleration of particle a: the forces' sum with no stress (every pressure 0).

@@ -114,6 +114,9 @@ TEST(RingScene, SurfaceLayersReadTheirStrainRateWithTheMomentumCorrection) {
                InputError);
   EXPECT_EQ(scene3("taylor bar", 3e-3).settings.surface_strain_rate,
             SurfaceStrainRate::uncorrected);
+  // The steel rings raise the moment's eigenvalues to 0.6, other scenes to 0.75.
+  EXPECT_EQ(scene3("ring pressure", 3e-3).settings.momentum_correction_floor, 0.6);
+  EXPECT_EQ(scene3("taylor bar", 3e-3).settings.momentum_correction_floor, 0.75);
 }
 
 /// Fraction of the steel particles whose image under `map` (a symmetry of the cubic lattice
