@@ -15,7 +15,7 @@ sums of the momentum equation carry:
   sigma' / rho^2 of the positive principal stresses, f = W(r) / W(dx));
 - the momentum correction (`momentum correction = true`): m_a m_b (S_a L_a^T + S_b L_b^T) grad W
   with L = M_s^-1, M_s the moment over every neighbour blended to I between det 0.6 and 0.9
-  (`momentum_correction` in sph/surface_correction.hpp: its eigenvalues raised to 0.75, the
+  (`momentum_correction` in sph/surface_correction.hpp: its eigenvalues raised to --floor, default 0.75 (the rings' 0.6), the
   identity where det < 0.05), with and without the artificial stress (then R L^T as well).
 
 RUN is an SPH ring run (snapshots/, summary.json). Intact steel particles (D < 0.999), every
@@ -35,7 +35,6 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 STEEL = 0
-SMALLEST_EIGENVALUE = 0.75  # of the corrected moment, sph/surface_correction.hpp
 
 
 def kernel(q):
@@ -63,7 +62,7 @@ def load(path, run):
                     steel=steel[keep], mass=mass[keep])
 
 
-def balance(d, epsilon, steel_factor):
+def balance(d, epsilon, steel_factor, floor):
     x, rho, sigma, m = d["x"], d["rho"], d["sigma"], d["mass"]
     volume = m / rho
     h = np.where(d["steel"], steel_factor, 1.2) * np.cbrt(volume)
@@ -89,7 +88,7 @@ def balance(d, epsilon, steel_factor):
     correction = np.tile(np.eye(3), (n, 1, 1))
     ok = d["steel"] & (np.linalg.det(surface) > 0.05) & (np.linalg.det(surface) < 5.0)
     values, vectors = np.linalg.eigh(0.5 * (surface[ok] + np.transpose(surface[ok], (0, 2, 1))))
-    values = np.maximum(values, SMALLEST_EIGENVALUE)
+    values = np.maximum(values, floor)
     correction[ok] = np.einsum("nik,nk,njk->nij", vectors, 1.0 / values, vectors)
     same = d["steel"][b]  # steel-steel pairs carry the hoop force
     a, b, grad, r, h_ab, w = a[same], b[same], grad[same], r[same], h_ab[same], w[same]
@@ -123,7 +122,11 @@ def main():
     p.add_argument("--times", type=float, nargs="+", default=[15, 30, 60], help="us")
     p.add_argument("--epsilon", type=float, default=0.3, help="the case's artificial stress")
     p.add_argument("--steel-smoothing-factor", type=float, default=1.2,
-                   help="h / (m / rho)^(1/3) of the steel (steel/sph/smoothing length factor)")
+                   help="h / (m / rho)^(1/3) of the steel (steel/sph/smoothing length factor; "
+                        "the rings' 1.5)")
+    p.add_argument("--floor", type=float, default=0.75,
+                   help="the least eigenvalue of the corrected moment (`momentum correction "
+                        "floor`; the rings' 0.6)")
     args = p.parse_args()
     files = sorted(glob.glob(str(Path(args.run) / "snapshots" / "snapshot_*.h5")))
     if not files:
@@ -136,7 +139,7 @@ def main():
     print("|---:|---:|---:|---:|---:|---:|")
     for t in args.times:
         d = load(min(stamps, key=lambda f: abs(stamps[f] - t)), args.run)
-        exact, *shares = balance(d, args.epsilon, args.steel_smoothing_factor)
+        exact, *shares = balance(d, args.epsilon, args.steel_smoothing_factor, args.floor)
         print(f"| {d['time']:.1f} | {exact / 1e3:.1f} | "
               + " | ".join(f"{s / exact:.3f}" for s in shares) + " |")
 
