@@ -15,8 +15,9 @@ sums of the momentum equation carry:
   sigma' / rho^2 of the positive principal stresses, f = W(r) / W(dx));
 - the momentum correction (`momentum correction = true`): m_a m_b (S_a L_a^T + S_b L_b^T) grad W
   with L = M_s^-1, M_s the moment over every neighbour blended to I between det 0.6 and 0.9
-  (`momentum_correction` in sph/surface_correction.hpp: its eigenvalues raised to --floor, default 0.75 (the rings' 0.6), the
-  identity where det < 0.05), with and without the artificial stress (then R L^T as well).
+  (`momentum_correction` in sph/surface_correction.hpp: its eigenvalues raised to --floor,
+  default 0.75, the rings' 0.6; the identity where det < 0.05), with and without the artificial
+  stress (then R L^T as well).
 
 RUN is an SPH ring run (snapshots/, summary.json). Intact steel particles (D < 0.999), every
 particle in the moment; cubic spline, h = 1.2 (m / rho)^(1/3) per particle (the rings'

@@ -760,18 +760,7 @@ std::vector<TracerRecord> ExplicitModel::tracer_records(
       mine.push_back({m->tracer, 8ull * m->cell + unsigned(m->point), m->weight, s.fields()});
     }
   }
-  const int bytes = static_cast<int>(mine.size() * sizeof(TracerRecord));
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm_, &rank);
-  MPI_Comm_size(comm_, &size);
-  std::vector<int> counts(size, 0), offsets(size, 0);
-  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-  for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<TracerRecord> all(
-      rank == 0 ? (offsets[size - 1] + counts[size - 1]) / sizeof(TracerRecord) : 0);
-  MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0,
-              comm_);
-  return all;
+  return mine;
 }
 
 std::string ExplicitModel::write_mesh(const std::string& dir, unsigned int index) const {

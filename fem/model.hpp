@@ -142,8 +142,7 @@ class ExplicitModel {
   /// configuration (l: the filter length [m]), sorted by cell.
   std::vector<TracerMember> tracer_members(const std::array<TracerTarget, kTracers>& targets,
                                            double l) const;
-  /// The members' current states, every rank's gathered on rank 0 (collective; the other ranks
-  /// get none; an eroded element's points are left out).
+  /// The current states of this rank's members (an eroded element's points are left out).
   std::vector<TracerRecord> tracer_records(const std::vector<TracerMember>& members) const;
   /// Mesh in the current configuration: `dir/mesh_NNNN.pvtu` (+ .vtu per rank), eroded
   /// elements left out; returns the .pvtu name.

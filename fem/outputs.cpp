@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "run_support/atomic_file.hpp"
 #include "run_support/fragment_table.hpp"
@@ -193,25 +194,30 @@ class PointsOutput : public Output {
   MPI_Comm comm_;
 };
 
-/// Every rank's `values` on rank 0, by rank (empty elsewhere). MPI_Gatherv of the raw doubles:
-/// Utilities::MPI::gather serialises and compresses them (a second at 0.75 mm on 2 ranks).
-std::vector<std::vector<double>> gather_on_root(MPI_Comm comm, const std::vector<double>& values) {
+/// Every rank's `values` on rank 0, by rank (empty elsewhere). MPI_Gatherv of the raw bytes
+/// of plain values: Utilities::MPI::gather serialises and compresses them (a second at 0.75 mm
+/// on 2 ranks).
+template <class T>
+std::vector<std::vector<T>> gather_on_root(MPI_Comm comm, const std::vector<T>& values) {
+  static_assert(std::is_trivially_copyable_v<T>);
   const unsigned ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
   const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
-  int count = static_cast<int>(values.size());
+  int bytes = static_cast<int>(values.size() * sizeof(T));
   std::vector<int> counts(root ? ranks : 0), offsets(root ? ranks : 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
   int total = 0;
   for (unsigned r = 0; r < counts.size(); ++r) {
     offsets[r] = total;
     total += counts[r];
   }
-  std::vector<double> all(total);
-  MPI_Gatherv(values.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, comm);
-  std::vector<std::vector<double>> parts;
-  for (unsigned r = 0; r < counts.size(); ++r)
-    parts.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  std::vector<T> all(total / sizeof(T));
+  MPI_Gatherv(values.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
+              0, comm);
+  std::vector<std::vector<T>> parts;
+  for (unsigned r = 0; r < counts.size(); ++r) {
+    const auto first = all.begin() + offsets[r] / sizeof(T);
+    parts.emplace_back(first, first + counts[r] / sizeof(T));
+  }
   return parts;
 }
 
@@ -295,11 +301,14 @@ class FragmentOutput : public Output {
 
 /// tracers.csv (run_support/tracers.hpp): each tracer the mass-weighted filter of the
 /// quadrature points that started within 2 l of its target (the reference configuration, so a
-/// restart finds the same members), written by rank 0 at the end.
+/// restart finds the same members); every rank's members' states averaged and written by rank 0
+/// at the end.
 class TracerOutput : public Output {
  public:
-  TracerOutput(fs::path file, bool root, const RingDimensions& ring, double filter_length)
+  TracerOutput(fs::path file, MPI_Comm comm, bool root, const RingDimensions& ring,
+               double filter_length)
       : file_(std::move(file)),
+        comm_(comm),
         root_(root),
         targets_(tracer_targets(ring)),
         filter_length_(filter_length) {}
@@ -310,9 +319,12 @@ class TracerOutput : public Output {
   }
   void at_history_time(const ExplicitModel& model) override {
     if (!members_) members_ = model.tracer_members(targets_, filter_length_);
-    const std::array<TracerState, kTracers> states =
-        average_tracer_records(model.tracer_records(*members_));
+    std::vector<TracerRecord> all;
+    for (const std::vector<TracerRecord>& part :
+         gather_on_root(comm_, model.tracer_records(*members_)))
+      all.insert(all.end(), part.begin(), part.end());
     if (!root_) return;
+    const std::array<TracerState, kTracers> states = average_tracer_records(std::move(all));
     for (int t = 0; t < kTracers; ++t)
       write_tracer_line(text_, model.time(), targets_[t].name, states[t]);
   }
@@ -326,6 +338,7 @@ class TracerOutput : public Output {
 
  private:
   fs::path file_;
+  MPI_Comm comm_;
   bool root_;
   std::array<TracerTarget, kTracers> targets_;
   double filter_length_;                                             ///< [m]
@@ -345,8 +358,8 @@ OutputList fem_outputs(const fs::path& directory, bool write_points, MPI_Comm co
   list.push_back(std::make_unique<FragmentOutput>(directory, comm));
   if (write_points) list.push_back(std::make_unique<PointsOutput>(directory / "points.csv", comm));
   if (tracer_ring) {
-    list.push_back(std::make_unique<TracerOutput>(directory / "tracers.csv", root, *tracer_ring,
-                                                  tracer_filter_length));
+    list.push_back(std::make_unique<TracerOutput>(directory / "tracers.csv", comm, root,
+                                                  *tracer_ring, tracer_filter_length));
   }
   return list;
 }

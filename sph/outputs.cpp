@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <iomanip>
 
 #include "run_support/fragment_table.hpp"
@@ -174,15 +173,7 @@ class FailureOutput : public Output<dim> {
  private:
   /// Every rank's records on rank 0, sorted by id (empty elsewhere).
   std::vector<FailureRecord> gathered(const std::vector<FailureRecord>& local) const {
-    std::vector<FailureRecord> all = local;
-    if (ranks_.distributed()) {
-      std::vector<char> bytes(local.size() * sizeof(FailureRecord));
-      if (!bytes.empty()) std::memcpy(bytes.data(), local.data(), bytes.size());
-      std::vector<int> sizes;
-      const std::vector<char> joined = ranks_.gather(bytes, sizes);
-      all.resize(joined.size() / sizeof(FailureRecord));
-      if (!all.empty()) std::memcpy(all.data(), joined.data(), joined.size());
-    }
+    std::vector<FailureRecord> all = ranks_.gather_records(local);
     std::sort(all.begin(), all.end(),
               [](const FailureRecord& x, const FailureRecord& y) { return x.id < y.id; });
     return all;

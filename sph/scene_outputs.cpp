@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <numeric>
 #include <sstream>
@@ -152,20 +151,6 @@ class BorePressureOutput : public Output<3> {
   double interval_start_ = 0, last_time_ = 0;  ///< [s]
 };
 
-/// The bytes of a vector of plain records, and back.
-template <class T>
-std::vector<char> record_bytes(const std::vector<T>& records) {
-  std::vector<char> bytes(records.size() * sizeof(T));
-  if (!bytes.empty()) std::memcpy(bytes.data(), records.data(), bytes.size());
-  return bytes;
-}
-template <class T>
-std::vector<T> records_of(const std::vector<char>& bytes) {
-  std::vector<T> records(bytes.size() / sizeof(T));
-  if (!records.empty()) std::memcpy(records.data(), bytes.data(), bytes.size());
-  return records;
-}
-
 /// tracers.csv (run_support/tracers.hpp): each tracer the mass-weighted filter of the ring
 /// particles that started within 2 l of its target, fixed at the start (the scene as built, also
 /// on a restart) and known to every rank, so a particle is found wherever it has migrated. Each
@@ -186,10 +171,7 @@ class TracerOutput : public Output<3> {
         if (w > 0) mine.push_back({p.id[a], t, p.mass[a] * w});
       }
     }
-    std::vector<int> sizes;
-    std::vector<char> all = c.ranks.gather(record_bytes(mine), sizes);
-    c.ranks.broadcast(all);
-    members_ = records_of<Member>(all);
+    members_ = c.ranks.gather_records(mine, true);
     std::sort(members_.begin(), members_.end(), [](const Member& a, const Member& b) {
       return std::tie(a.id, a.tracer) < std::tie(b.id, b.tracer);
     });
@@ -207,12 +189,12 @@ class TracerOutput : public Output<3> {
       auto [first, last] =
           std::equal_range(members_.begin(), members_.end(), Member{p.id[a], 0, 0},
                            [](const Member& x, const Member& y) { return x.id < y.id; });
-      for (auto m = first; m != last; ++m)
-        records.push_back({m->tracer, m->id, m->weight, state_of(sim, a).fields()});
+      if (first == last) continue;
+      const std::array<double, TracerState::kFields> fields = state_of(sim, a).fields();
+      for (auto m = first; m != last; ++m) records.push_back({m->tracer, m->id, m->weight, fields});
     }
-    std::vector<int> sizes;
-    const std::array<TracerState, kTracers> states = average_tracer_records(
-        records_of<TracerRecord>(Ranks::world().gather(record_bytes(records), sizes)));
+    const std::array<TracerState, kTracers> states =
+        average_tracer_records(Ranks::world().gather_records(records));
     for (int t = 0; t < kTracers; ++t)
       write_tracer_line(file_.stream(), sim.time(), targets_[t].name, states[t]);
   }
@@ -313,13 +295,7 @@ class ProfileOutput : public Output<1> {
                                p.velocity[a][0], p.pressure[a], p.specific_energy[a],
                                p.history[a].plastic_strain, p.history[a].damage});
     }
-    std::vector<char> bytes(rows.size() * sizeof(double));
-    std::memcpy(bytes.data(), rows.data(), bytes.size());
-    std::vector<int> sizes;
-    bytes = ranks_.gather(bytes, sizes);
-    rows.resize(bytes.size() / sizeof(double));
-    std::memcpy(rows.data(), bytes.data(), bytes.size());
-    return rows;
+    return ranks_.gather_records(rows);
   }
 
   const Ranks& ranks_;

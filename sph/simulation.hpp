@@ -162,7 +162,8 @@ struct SimulationSettings {
   /// 1's, which a cut support reads at its kernel moment (along a face ~0.8 of the motion's
   /// rate, across it ~0.5, and less as the thinning wall falls inside one support);
   /// `momentum correction`: Eq. 1's times the momentum correction's L (M_s^-1 with M_s's
-  /// eigenvalues raised to 0.75), the rate whose power the corrected energy equation books.
+  /// eigenvalues raised to momentum_correction_floor), the rate whose power the corrected energy
+  /// equation books.
   /// docs/sph.md, "The surface strain rate".
   SurfaceStrainRate surface_strain_rate = SurfaceStrainRate::uncorrected;
   /// Verlet skin of the neighbour candidates, as a fraction of the largest kernel support: the

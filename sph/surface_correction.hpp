@@ -33,18 +33,18 @@ MomentBlock<dim> surface_moment(const MomentBlock<dim>& all) {
 
 /// L of the momentum correction, padded to 3 x 3: the inverse of surface_moment(M_all) with its
 /// eigenvalues (M is symmetric: x_ab (x) grad W ~ x_ab (x) x_ab) raised to at least
-/// `smallest_eigenvalue` (0.75 unless the case's `momentum correction floor` says otherwise; the
-/// steel rings' 0.6 since 2026-12-25, docs/sph.md "The surface strain rate"), so L <= 1 / that (4/3
-/// at 0.75); the identity where det < 0.05 (too few neighbours: dust, a thin strand). A face layer
-/// has M ~ 0.8 along the face (its hoop, corrected in full) and ~ 0.5 across it; an edge where a
-/// face meets the bore or the outer surface ~ 0.65 along it (det 0.07-0.2 at 1.5 mm, 30 us).
-/// Inverted in full (det
-/// >= 0.05), the 1.5-mm ring carried 1.00 of its hoop force and the colliding rubber rings (hard
-/// cases, dx = 2 mm) blew up at 35 ms, the doubled stiffness across their faces; raised to 0.6 they
-/// tore at 36 ms; raised to 0.75 they bounce apart whole, at dx = 1 mm too once the artificial
-/// stress is corrected with the same L (Simulation::flag_artificial_stress), and the ring carries
-/// 0.96-0.985 of its hoop force
-/// (`compare/hoop_force.py`; docs/sph.md, "The hoop force").
+/// `smallest_eigenvalue`, so L <= 1 / smallest_eigenvalue; the identity where det < 0.05 (too
+/// few neighbours: dust, a thin strand). A face layer has M ~ 0.8 along the face (its hoop,
+/// corrected in full) and ~ 0.5 across it; an edge where a face meets the bore or the outer
+/// surface ~ 0.65 along it (det 0.07-0.2 at 1.5 mm, 30 us). Inverted in full (det >= 0.05), the
+/// 1.5-mm ring carried 1.00 of its hoop force and the colliding rubber rings (hard cases, dx = 2
+/// mm) blew up at 35 ms, the doubled stiffness across their faces; raised to 0.6 they tore at 36
+/// ms; raised to 0.75 (the default, `momentum correction floor`) they bounce apart whole, at dx =
+/// 1 mm too once the artificial stress is corrected with the same L
+/// (Simulation::flag_artificial_stress), and the ring carries 0.96-0.985 of its hoop force
+/// (`compare/hoop_force.py`; docs/sph.md, "The hoop force"). The steel rings raise them to 0.6
+/// since 2026-12-25: with their surface strain rate read with L, 0.75 left the thinning wall
+/// passing on 0.88-0.94 of its hoop force (docs/sph.md, "The surface strain rate").
 template <int dim>
 Tensor3 momentum_correction(const MomentBlock<dim>& all, double smallest_eigenvalue = 0.75) {
   constexpr double smallest_det = 0.05;

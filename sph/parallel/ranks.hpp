@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 namespace ringfrag::sph {
@@ -54,6 +56,20 @@ class Ranks {
   std::vector<std::uint64_t> all_gather(const std::vector<std::uint64_t>& local) const;
   /// Rank 0's bytes to every rank.
   void broadcast(std::vector<char>& bytes) const;
+  /// Every rank's plain (trivially copyable) records on rank 0 in rank order (empty on the
+  /// other ranks); with `everywhere`, on every rank.
+  template <class T>
+  std::vector<T> gather_records(const std::vector<T>& local, bool everywhere = false) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::vector<char> bytes(local.size() * sizeof(T));
+    if (!bytes.empty()) std::memcpy(bytes.data(), local.data(), bytes.size());
+    std::vector<int> sizes;
+    bytes = gather(bytes, sizes);
+    if (everywhere) broadcast(bytes);
+    std::vector<T> all(bytes.size() / sizeof(T));
+    if (!all.empty()) std::memcpy(static_cast<void*>(all.data()), bytes.data(), bytes.size());
+    return all;
+  }
 
   /// Ends every rank of the job (a failure on one rank that the others cannot learn of).
   [[noreturn]] void abort(int code) const;
